@@ -1,0 +1,20 @@
+# The adapter knows neither OpenFOAM nor LIGGGHTS. Its include path holds only its own
+# headers and MPI's; a check at configure time fails if a host header slips in.
+file(GLOB ADAPTER_SOURCES CONFIGURE_DEPENDS src/*.cpp)
+# Shared, so that the self-registering models (static Registrar objects) are never dropped
+# by the linker.
+add_library(soilcfd_adapter SHARED ${ADAPTER_SOURCES})
+add_library(soilcfd::adapter ALIAS soilcfd_adapter)
+target_include_directories(soilcfd_adapter PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_compile_features(soilcfd_adapter PUBLIC cxx_std_17)
+target_compile_options(soilcfd_adapter PRIVATE -Wall -Wextra)
+target_link_libraries(soilcfd_adapter PUBLIC MPI::MPI_CXX)
+set_target_properties(soilcfd_adapter PROPERTIES OUTPUT_NAME soilcfd_adapter)
+
+file(GLOB_RECURSE ADAPTER_FILES ${CMAKE_CURRENT_SOURCE_DIR}/src/* ${CMAKE_CURRENT_SOURCE_DIR}/include/*)
+foreach(f ${ADAPTER_FILES})
+  file(STRINGS ${f} hostIncludes REGEX "#include *[<\"](fvCFD|fvMesh|volFields|lammps|fix|atom|pointers|modify|argList)\\.[hH]")
+  if(hostIncludes)
+    message(FATAL_ERROR "adapter/ must stay free of host headers: ${f}: ${hostIncludes}")
+  endif()
+endforeach()

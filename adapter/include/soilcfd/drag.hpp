@@ -1,0 +1,42 @@
+#pragma once
+// Drag closures: F_d = beta * (u_f - v_p), with beta >= 0 in kg/s.
+//
+// Every law returns beta in the seed paper's form (CFDEM's "model B"): the drag that the
+// particle feels when the fluid equation carries -grad p. Formulation A multiplies it by n
+// (see formulation.hpp). Laws are small pure objects registered by name, so a new law is
+// one .cpp file with one Registrar line.
+#include <string>
+
+#include "soilcfd/registry.hpp"
+
+namespace soilcfd {
+
+struct DragInput {
+  double diameter;   // d_p [m]
+  double rhoFluid;   // rho_f [kg/m^3]
+  double mu;         // dynamic viscosity [Pa s]
+  double porosity;   // n, void fraction of the cell holding the particle, in (0, 1]
+  double slip;       // |u_f - v_p| [m/s]
+};
+
+// Particle Reynolds number as the seed paper defines it: Re_p = n rho_f d |u_f - v_p| / mu.
+inline double particleReynolds(const DragInput& in) {
+  return in.porosity * in.rhoFluid * in.diameter * in.slip / in.mu;
+}
+
+class DragLaw {
+ public:
+  virtual ~DragLaw() = default;
+  // beta [kg/s] for the formulation-B drag, finite as slip -> 0.
+  virtual double beta(const DragInput& in) const = 0;
+};
+
+using DragRegistry = Registry<DragLaw>;
+
+// Di Felice (1994) voidage exponent chi(Re_p), seed eq. (5); chi -> 3.7 as Re_p -> 0.
+double diFeliceChi(double Re);
+
+// Dallavalle drag coefficient C_d(Re_p) = (0.63 + 4.8/sqrt(Re_p))^2, seed eq. (5).
+double dallavalleCd(double Re);
+
+}  // namespace soilcfd

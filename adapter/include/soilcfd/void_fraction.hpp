@@ -1,0 +1,32 @@
+#pragma once
+// Void-fraction models: how a particle's volume is shared among cells.
+//
+// A model lists (cell, share) pairs for one particle; the shares of the particle's
+// in-mesh part add up to `insideShare` (1 when the whole particle is inside). The caller
+// divides by insideShare so that the volume of a particle whose centre is in the fluid is
+// conserved exactly, also when part of it pokes through a wall or another rank's patch:
+//   sum over cells of mapped volume = sum of V_p over particles whose centre is in the mesh.
+#include <vector>
+
+#include "soilcfd/locate.hpp"
+#include "soilcfd/registry.hpp"
+
+namespace soilcfd {
+
+struct CellShare {
+  int cell;
+  double share;  // fraction of the particle's volume given to `cell`
+};
+
+class VoidFractionModel {
+ public:
+  virtual ~VoidFractionModel() = default;
+  // Appends the shares of a particle at `centre` with `radius`, whose centre lies in
+  // `centreCell` (-1 if not in this mesh); returns the sum of the shares appended.
+  virtual double distribute(Vec3 centre, double radius, int centreCell, const CellLocator& locator,
+                            std::vector<CellShare>& out) const = 0;
+};
+
+using VoidFractionRegistry = Registry<VoidFractionModel>;
+
+}  // namespace soilcfd

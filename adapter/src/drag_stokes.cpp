@@ -1,0 +1,22 @@
+// Stokes drag with the Di Felice voidage factor at its low-Re limit:
+//   F_d = 3 pi mu d (u_f - v_p) n^(1-3.7)
+// Useful as a reference law in tests and for creeping flow (Re_p << 1).
+#include <cmath>
+
+#include "soilcfd/drag.hpp"
+
+namespace soilcfd {
+namespace {
+
+class Stokes final : public DragLaw {
+ public:
+  double beta(const DragInput& in) const override {
+    return 3.0 * 3.14159265358979323846 * in.mu * in.diameter * std::pow(in.porosity, 1.0 - 3.7);
+  }
+};
+
+const Registrar<DragLaw, Stokes> registerStokes(
+    "stokes", "3 pi mu d with voidage n^(-2.7), for Re_p << 1");
+
+}  // namespace
+}  // namespace soilcfd

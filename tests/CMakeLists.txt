@@ -1,0 +1,10 @@
+find_package(GTest REQUIRED)
+file(GLOB UNIT_TESTS CONFIGURE_DEPENDS adapter/*.cpp)
+add_executable(adapter_tests ${UNIT_TESTS})
+target_link_libraries(adapter_tests PRIVATE soilcfd::adapter GTest::gtest)
+include(GoogleTest)
+gtest_discover_tests(adapter_tests PROPERTIES LABELS unit)
+
+if(SOILCFD_WITH_HOSTS)
+  add_subdirectory(integration)
+endif()

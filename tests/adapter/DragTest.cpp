@@ -1,0 +1,98 @@
+// Di Felice drag against values computed by hand from the seed's eqs. (3)-(5) in the plain
+// form F = (pi/8) C_d rho d^2 u^2 n^(1-chi) (scripted separately, not with this code):
+// d = 1 mm, rho_f = 1000 kg/m^3, mu = 1e-3 Pa s, Re_p = n rho d u / mu.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "soilcfd/drag.hpp"
+#include "soilcfd/formulation.hpp"
+
+namespace soilcfd {
+namespace {
+
+struct HandValue { double n, slip, Re, beta; };
+
+const HandValue kHand[] = {
+    {0.35, 2.8571428571428568e-06, 0.001, 0.00044368661915825537},
+    {0.50, 1.9999999999999999e-06, 0.001, 0.00011856134389570395},
+    {0.75, 1.3333333333333332e-06, 0.001, 2.644904775455583e-05},
+    {1.00, 9.9999999999999995e-07, 0.001, 9.1230481918935475e-06},
+    {0.35, 2.8571428571428571e-05, 0.01, 0.00045099152957020196},
+    {0.50, 2.0000000000000002e-05, 0.01, 0.00012057336555472768},
+    {0.75, 1.3333333333333335e-05, 0.01, 2.6913123465104312e-05},
+    {1.00, 1.0000000000000001e-05, 0.01, 9.2868498696052551e-06},
+    {0.35, 0.00028571428571428568, 0.1, 0.00046322529098843663},
+    {0.50, 0.00020000000000000001, 0.1, 0.00012504860665312438},
+    {0.75, 0.00013333333333333334, 0.1, 2.8220856470824184e-05},
+    {1.00, 0.0001, 0.1, 9.814427941785413e-06},
+    {0.35, 0.0028571428571428571, 1, 0.000451227072617557},
+    {0.50, 0.002, 1, 0.00013000077572663293},
+    {0.75, 0.0013333333333333333, 1, 3.1591320925725572e-05},
+    {1.00, 0.001, 1, 1.1578693153978713e-05},
+    {0.35, 0.028571428571428571, 10, 0.00048250350082012762},
+    {0.50, 0.02, 10, 0.00015820439407356307},
+    {0.75, 0.013333333333333334, 10, 4.4533915131916449e-05},
+    {1.00, 0.01, 10, 1.811695822654269e-05},
+    {0.35, 0.2857142857142857, 100, 0.0012886086107233461},
+    {0.50, 0.20000000000000001, 100, 0.0004225120524741253},
+    {0.75, 0.13333333333333333, 100, 0.00011893548214814602},
+    {1.00, 0.10000000000000001, 100, 4.8384453856099793e-05},
+    {0.35, 2.8571428571428568, 1000, 0.0093535175258857989},
+    {0.50, 2, 1000, 0.0026947951661765997},
+    {0.75, 1.3333333333333333, 1000, 0.00065485869948034563},
+    {1.00, 1, 1000, 0.00024001553965798071},
+    {0.35, 28.571428571428569, 10000, 0.085201363606210237},
+    {0.50, 20, 10000, 0.023000280880969361},
+    {0.75, 13.333333333333334, 10000, 0.0051906825905785525},
+    {1.00, 10, 10000, 0.0018051748467159631},
+};
+
+TEST(DiFelice, MatchesHandValuesForRe1em3To1e4AndN035To1) {
+  auto law = DragRegistry::instance().create("difelice", "test");
+  for (const auto& h : kHand) {
+    const DragInput in{1e-3, 1000.0, 1e-3, h.n, h.slip};
+    EXPECT_NEAR(particleReynolds(in), h.Re, 1e-12 * h.Re);
+    // Round-off only: the closed form and the rewritten one agree to ~1e-15.
+    EXPECT_NEAR(law->beta(in), h.beta, 1e-12 * h.beta) << "Re=" << h.Re << " n=" << h.n;
+  }
+}
+
+TEST(DiFelice, ChiAndCdAtKnownPoints) {
+  EXPECT_DOUBLE_EQ(diFeliceChi(std::pow(10.0, 1.5)), 3.7 - 0.65);  // the dip of chi
+  EXPECT_DOUBLE_EQ(diFeliceChi(0.0), 3.7);
+  EXPECT_NEAR(dallavalleCd(1.0), 5.43 * 5.43, 1e-12);
+}
+
+TEST(DiFelice, ZeroSlipLimitIsStokesTimes0p96) {
+  // C_d -> 23.04/Re as Re -> 0, so beta -> (23.04/24) 3 pi mu d n^(-3.7): finite, not 0/0.
+  auto law = DragRegistry::instance().create("difelice", "test");
+  for (double n : {0.4, 0.7, 1.0}) {
+    const DragInput in{2e-4, 1000.0, 1e-3, n, 0.0};
+    const double expected = 0.96 * 3.0 * M_PI * 1e-3 * 2e-4 * std::pow(n, -3.7);
+    EXPECT_NEAR(law->beta(in), expected, 1e-12 * expected);
+  }
+}
+
+TEST(DragRegistry, UnknownNameListsAllowedOnes) {
+  try {
+    DragRegistry::instance().create("ergun", "fix couple/soil: drag");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("fix couple/soil: drag"), std::string::npos);
+    EXPECT_NE(msg.find("'ergun'"), std::string::npos);
+    EXPECT_NE(msg.find("difelice"), std::string::npos);
+    EXPECT_NE(msg.find("stokes"), std::string::npos);
+  }
+}
+
+TEST(Formulation, AMultipliesByPorosityAndBadNamesAreRejected) {
+  EXPECT_DOUBLE_EQ(dragFactor(Formulation::A, 0.4), 0.4);
+  EXPECT_DOUBLE_EQ(dragFactor(Formulation::B, 0.4), 1.0);
+  EXPECT_EQ(parseFormulation("A", "x"), Formulation::A);
+  EXPECT_THROW(parseFormulation("C", "fix couple/soil: model"), ConfigError);
+}
+
+}  // namespace
+}  // namespace soilcfd

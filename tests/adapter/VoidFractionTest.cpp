@@ -1,0 +1,128 @@
+// Volume conservation of the void-fraction models, also for particles straddling cells
+// and poking out of the mesh, on a hex lattice and on a tetrahedral mesh.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "mesh_fixtures.hpp"
+#include "soilcfd/buoyancy.hpp"
+#include "soilcfd/coupling_map.hpp"
+#include "soilcfd/void_fraction.hpp"
+
+namespace soilcfd {
+namespace {
+
+// Maps `n` random particles through CouplingMap and returns (sum mapped, sum of V_p of
+// particles whose centre is in the mesh).
+std::pair<double, double> mapRandomParticles(const PolyMesh& mesh, const CellLocator& loc,
+                                             const std::string& model, Box region, int n) {
+  auto vf = VoidFractionRegistry::instance().create(model, "test");
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(region.min.x, region.max.x), uy(region.min.y, region.max.y),
+      uz(region.min.z, region.max.z), ur(0.05, 0.45);
+  std::vector<double> x(3 * n), v(3 * n, 0.0), r(n), drag(DragRecord::size * n, 0.0),
+      fluid(FluidRecord::size * n, 0.0);
+  double expected = 0.0;
+  for (int i = 0; i < n; ++i) {
+    x[3 * i] = ux(rng); x[3 * i + 1] = uy(rng); x[3 * i + 2] = uz(rng);
+    r[i] = ur(rng);
+    if (loc.locate(load3(&x[3 * i]), -1) >= 0) expected += sphereVolume(2 * r[i]);
+  }
+  LocalParticles p;
+  p.count = n; p.x = x.data(); p.v = v.data(); p.radius = r.data(); p.drag = drag.data();
+  p.fluid = fluid.data(); p.stepsAccumulated = 1;
+  CouplingMap map(loc, *vf, MPI_COMM_SELF);
+  CellExchange cells;
+  cells.reset(mesh.nCells());
+  Timers timers;
+  map.mapParticles(p, cells, timers);
+  double mapped = 0.0;
+  for (double vol : cells.particleVolume) mapped += vol;
+  return {mapped, expected};
+}
+
+class VoidFraction : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(VoidFraction, ConservesVolumeOnHexLatticeIncludingStraddlersAndWallPokers) {
+  test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 6, 5, 4};
+  const PolyMesh mesh = test::hexMesh(s, test::shuffled(120, 5));
+  auto loc = makeLocator(mesh, "auto", "t");
+  // Region larger than the mesh: some particles are outside, some straddle the boundary.
+  const auto [mapped, expected] = mapRandomParticles(mesh, *loc, GetParam(), {{-0.5, -0.5, -0.5}, {6.5, 5.5, 4.5}}, 500);
+  ASSERT_GT(expected, 0.0);
+  EXPECT_NEAR(mapped, expected, 1e-12 * expected);
+}
+
+TEST_P(VoidFraction, ConservesVolumeOnTetMesh) {
+  test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 3, 3, 3};
+  const PolyMesh mesh = test::tetMesh(s);
+  PolyMeshLocator loc(mesh);
+  const auto [mapped, expected] = mapRandomParticles(mesh, loc, GetParam(), {{-0.3, -0.3, -0.3}, {3.3, 3.3, 3.3}}, 300);
+  ASSERT_GT(expected, 0.0);
+  EXPECT_NEAR(mapped, expected, 1e-12 * expected);
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, VoidFraction, ::testing::Values("centre", "divided"));
+
+TEST(Divided, StraddlingParticleIsSharedSymmetrically) {
+  // A sphere centred on the face between two cells gives each half of its volume.
+  test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 2, 1, 1};
+  const PolyMesh mesh = test::hexMesh(s);
+  auto loc = makeLocator(mesh, "auto", "t");
+  auto vf = VoidFractionRegistry::instance().create("divided", "t");
+  std::vector<CellShare> out;
+  const double inside = vf->distribute({1.0, 0.5, 0.5}, 0.3, 1, *loc, out);
+  EXPECT_DOUBLE_EQ(inside, 1.0);
+  ASSERT_EQ(out.size(), 2u);
+  EXPECT_DOUBLE_EQ(out[0].share, 0.5);
+  EXPECT_DOUBLE_EQ(out[1].share, 0.5);
+}
+
+TEST(CouplingMap, MomentumGivenToCellsEqualsMeanDragOnParticlesAndFluidIsSampled) {
+  test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 4, 4, 4};
+  const PolyMesh mesh = test::hexMesh(s);
+  auto loc = makeLocator(mesh, "auto", "t");
+  auto vf = VoidFractionRegistry::instance().create("divided", "t");
+  const int n = 50, steps = 7;
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> u(-0.2, 4.2), f(-1, 1);
+  std::vector<double> x(3 * n), v(3 * n, 0.0), r(n, 0.2), drag(DragRecord::size * n), fluid(FluidRecord::size * n, 0.0);
+  Vec3 expected{};
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < 3; ++k) x[3 * i + k] = u(rng);
+    for (int k = 0; k < 4; ++k) drag[4 * i + k] = steps * std::abs(f(rng));
+    if (loc->locate(load3(&x[3 * i]), -1) >= 0)
+      expected = expected + (1.0 / steps) * load3(&drag[4 * i]);
+  }
+  LocalParticles p;
+  p.count = n; p.x = x.data(); p.v = v.data(); p.radius = r.data(); p.drag = drag.data();
+  p.fluid = fluid.data(); p.stepsAccumulated = steps;
+  CouplingMap map(*loc, *vf, MPI_COMM_SELF);
+  CellExchange cells;
+  cells.reset(mesh.nCells());
+  Timers timers;
+  map.mapParticles(p, cells, timers);
+  Vec3 total{};
+  for (const Vec3& c : cells.force) total = total + c;
+  EXPECT_NEAR(total.x, expected.x, 1e-12);
+  EXPECT_NEAR(total.y, expected.y, 1e-12);
+  EXPECT_NEAR(total.z, expected.z, 1e-12);
+
+  // Sampling returns the values of the cell holding each centre, and 0 = "not in fluid".
+  std::vector<double> U(3 * mesh.nCells()), por(mesh.nCells());
+  for (int c = 0; c < mesh.nCells(); ++c) {
+    U[3 * c] = c; U[3 * c + 1] = -c; U[3 * c + 2] = 2.0 * c; por[c] = 0.5 + 0.001 * c;
+  }
+  map.sampleFluid({U.data(), por.data(), nullptr}, p, timers);
+  for (int i = 0; i < n; ++i) {
+    const double* s2 = &fluid[FluidRecord::size * i];
+    const int c = loc->locate(load3(&x[3 * i]), -1);
+    if (c < 0) { EXPECT_EQ(s2[FluidRecord::Cell], 0.0); continue; }
+    EXPECT_EQ(s2[FluidRecord::Cell], c + 1);
+    EXPECT_EQ(s2[FluidRecord::Uz], 2.0 * c);
+    EXPECT_EQ(s2[FluidRecord::Porosity], por[c]);
+  }
+}
+
+}  // namespace
+}  // namespace soilcfd

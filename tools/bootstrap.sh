@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Installs what the project needs on Debian 12 and says what was already there.
+# Idempotent: a second call only checks. Needs root (or sudo) for what is missing.
+#   - Debian packages: LIGGGHTS, OpenFOAM, Open MPI, CMake, GoogleTest, plotting for /usr/bin/python3
+#   - OpenFOAM's headers, which Debian does not package: unpacked from Debian's *source*
+#     package into $SOILCOUPLING_FOAM_SRC (default /opt/soilcoupling/openfoam-1912-src)
+set -euo pipefail
+
+FOAM_SRC=${SOILCOUPLING_FOAM_SRC:-/opt/soilcoupling/openfoam-1912-src}
+PACKAGES=(liggghts libliggghts-dev openfoam libopenfoam libopenmpi-dev openmpi-bin
+          cmake g++ make libgtest-dev python3-matplotlib python3-numpy dpkg-dev)
+
+say() { echo "[bootstrap] $*"; }
+SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  say "Debian packages: all ${#PACKAGES[@]} already installed"
+else
+  say "installing Debian packages: ${missing[*]}"
+  $SUDO apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -q --no-install-recommends "${missing[@]}"
+fi
+
+# OpenFOAM headers: the marker file is written last, so a half-done unpack is redone.
+if [ -f "$FOAM_SRC/.complete" ]; then
+  say "OpenFOAM headers: already in $FOAM_SRC"
+else
+  say "OpenFOAM headers: fetching Debian's source package openfoam into $FOAM_SRC"
+  if ! grep -rqs 'deb-src' /etc/apt/sources.list.d/ /etc/apt/sources.list 2>/dev/null \
+     && ! grep -rqsE '^Types:.*deb-src' /etc/apt/sources.list.d/ 2>/dev/null; then
+    $SUDO tee /etc/apt/sources.list.d/soilcoupling-src.sources >/dev/null <<'SRC'
+Types: deb-src
+URIs: http://deb.debian.org/debian
+Suites: bookworm
+Components: main
+Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
+SRC
+    $SUDO apt-get update -q
+  fi
+  work=$(mktemp -d)
+  (cd "$work" && apt-get source --download-only -q openfoam >/dev/null)
+  orig=$(ls "$work"/openfoam_*.orig.tar.* | head -n1)
+  $SUDO mkdir -p "$FOAM_SRC"
+  # Only src/ and wmake/ are needed (the headers and the lnInclude tool).
+  $SUDO tar -xf "$orig" -C "$FOAM_SRC" --strip-components=1 --wildcards '*/src/*' '*/wmake/*' '*/etc/*'
+  for lib in OpenFOAM OSspecific/POSIX finiteVolume meshTools; do
+    $SUDO env WM_PROJECT_DIR="$FOAM_SRC" "$FOAM_SRC/wmake/wmakeLnInclude" -u "$FOAM_SRC/src/$lib" >/dev/null
+  done
+  $SUDO touch "$FOAM_SRC/.complete"
+  rm -rf "$work"
+  say "OpenFOAM headers: ready in $FOAM_SRC"
+fi
