@@ -3,10 +3,10 @@
 # Idempotent: a second call only checks. Needs root (or sudo) for what is missing.
 #   - Debian packages: LIGGGHTS, OpenFOAM, Open MPI, CMake, GoogleTest, plotting for /usr/bin/python3
 #   - OpenFOAM's headers, which Debian does not package: unpacked from Debian's *source*
-#     package into $SOILCOUPLING_FOAM_SRC (default /opt/soilcoupling/openfoam-1912-src)
+#     package into $SOILCFD_FOAM_SRC (default /opt/soilcfd/openfoam-1912-src)
 set -euo pipefail
 
-FOAM_SRC=${SOILCOUPLING_FOAM_SRC:-/opt/soilcoupling/openfoam-1912-src}
+FOAM_SRC=${SOILCFD_FOAM_SRC:-/opt/soilcfd/openfoam-1912-src}
 PACKAGES=(liggghts libliggghts-dev openfoam libopenfoam libopenmpi-dev openmpi-bin
           cmake g++ make libgtest-dev python3-matplotlib python3-numpy dpkg-dev)
 
@@ -32,7 +32,7 @@ else
   say "OpenFOAM headers: fetching Debian's source package openfoam into $FOAM_SRC"
   if ! grep -rqs 'deb-src' /etc/apt/sources.list.d/ /etc/apt/sources.list 2>/dev/null \
      && ! grep -rqsE '^Types:.*deb-src' /etc/apt/sources.list.d/ 2>/dev/null; then
-    $SUDO tee /etc/apt/sources.list.d/soilcoupling-src.sources >/dev/null <<'SRC'
+    $SUDO tee /etc/apt/sources.list.d/soilcfd-src.sources >/dev/null <<'SRC'
 Types: deb-src
 URIs: http://deb.debian.org/debian
 Suites: bookworm

@@ -1,0 +1,93 @@
+Info<< "Reading transportProperties\n" << endl;
+
+IOdictionary transportProperties
+(
+    IOobject
+    (
+        "transportProperties",
+        runTime.constant(),
+        mesh,
+        IOobject::MUST_READ_IF_MODIFIED,
+        IOobject::NO_WRITE
+    )
+);
+
+// Kinematic viscosity and density of the pore fluid
+const dimensionedScalar nu("nu", dimViscosity, transportProperties);
+const dimensionedScalar rho("rho", dimDensity, transportProperties);
+
+Info<< "Reading field p (kinematic, hydrostatic part removed)\n" << endl;
+volScalarField p
+(
+    IOobject("p", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+Info<< "Reading field U (interstitial velocity)\n" << endl;
+volVectorField U
+(
+    IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
+    mesh
+);
+
+// Porosity n: written for ParaView, computed from the particles (never read).
+volScalarField porosity
+(
+    IOobject("porosity", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+porosity.oldTime();   // keep n at the previous step for dn/dt
+
+// Momentum exchange: drag of the particles of each cell, interval-averaged [N]
+// (written as the force density on the fluid, see demCoupling::evolve)
+volVectorField particleForce
+(
+    IOobject("particleForce", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedVector("zero", dimForce/dimVolume, Zero),
+    zeroGradientFvPatchVectorField::typeName
+);
+
+// Implicit drag coefficient K = sum beta / V_cell [kg/m^3/s]
+volScalarField Ksl
+(
+    IOobject("Ksl", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::AUTO_WRITE),
+    mesh,
+    dimensionedScalar("zero", dimDensity/dimTime, 0.0),
+    zeroGradientFvPatchScalarField::typeName
+);
+
+Info<< "Starting LIGGGHTS (constant/couplingProperties)\n" << endl;
+demCoupling coupling(mesh, rho, nu);
+
+// Particles at the start: porosity, and the fluid state they see in the first sub-cycle
+coupling.initialise(porosity, U, p);
+porosity.oldTime() = porosity;
+
+// Superficial volumetric flux n U . S
+surfaceScalarField phi
+(
+    IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
+    fvc::interpolate(porosity)*fvc::flux(U)
+);
+
+// Model A puts n in front of grad p and in the viscous term; B does not.
+const bool modelA = (coupling.formulation() == soilcfd::Formulation::A);
+
+// Factor 1 in the terms that carry n only in model A
+const volScalarField unity
+(
+    IOobject("unity", runTime.timeName(), mesh, IOobject::NO_READ, IOobject::NO_WRITE),
+    mesh,
+    dimensionedScalar("one", dimless, 1.0)
+);
+const surfaceScalarField unityf("unityf", fvc::interpolate(unity));
+
+label pRefCell = 0;
+scalar pRefValue = 0.0;
+setRefCell(p, pimple.dict(), pRefCell, pRefValue);
+mesh.setFluxRequired(p.name());
+
+progressLine progress(runTime);

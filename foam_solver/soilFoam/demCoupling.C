@@ -1,0 +1,308 @@
+/*---------------------------------------------------------------------------*\
+    soilFoam: Foam::demCoupling
+\*---------------------------------------------------------------------------*/
+
+#include "demCoupling.H"
+#include "foamMeshView.H"
+#include "liggghts_session.h"
+#include "soilcfd/errors.hpp"
+#include "soilcfd/subcycle.hpp"
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+const Foam::wordList allowedKeywords
+({
+    "demScript", "voidFraction", "locate", "minPorosity", "ddtPorosity",
+    "quietDem", "demLog", "demVariables"
+});
+
+// A ConfigError from the adapter becomes OpenFOAM's one fatal message.
+[[noreturn]] void fatal(const Foam::IOdictionary& dict, const std::string& msg)
+{
+    FatalIOErrorInFunction(dict) << msg.c_str() << Foam::exit(Foam::FatalIOError);
+    std::abort();
+}
+
+} // End anonymous namespace
+
+
+// * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
+
+void Foam::demCoupling::checkKeywords() const
+{
+    for (const word& key : dict_.toc())
+    {
+        if (!allowedKeywords.found(key))
+        {
+            std::string allowed;
+            for (const word& k : allowedKeywords) allowed += (allowed.empty() ? "" : ", ") + k;
+            fatal
+            (
+                dict_,
+                "constant/couplingProperties: unknown keyword '" + key
+              + "'; allowed: " + allowed
+            );
+        }
+    }
+}
+
+
+void Foam::demCoupling::mapToCells
+(
+    volScalarField& n,
+    volVectorField* F,
+    volScalarField* K
+)
+{
+    soilcfd::LocalParticles local = dem_->particles();
+    cells_.reset(mesh_.nCells());
+    map_->mapParticles(local, cells_, timers_);
+    inFluid_ = label(map_->particlesInFluid());
+
+    soilcfd::Timers::Scope t(timers_, soilcfd::Phase::Forces);
+    const scalarField& V = mesh_.V();
+    scalarField& nI = n.primitiveFieldRef();
+    clampedCells_ = 0;
+    forAll(nI, c)
+    {
+        nI[c] = 1.0 - cells_.particleVolume[c]/V[c];
+        if (nI[c] < minPorosity_)
+        {
+            // Overpacked cell (centre method with cells near the particle size):
+            // the floor keeps n^(1-chi) and 1/n finite; counted and reported.
+            nI[c] = minPorosity_;
+            ++clampedCells_;
+        }
+    }
+    n.correctBoundaryConditions();
+
+    if (F)
+    {
+        vectorField& FI = F->primitiveFieldRef();
+        scalarField& KI = K->primitiveFieldRef();
+        forAll(FI, c)
+        {
+            const soilcfd::Vec3 f = cells_.force[c];
+            // The fluid gets minus what the particles got: force density on the fluid
+            // is -F_p/V; particleForce stores +F_p/V and UEqn subtracts it.
+            FI[c] = vector(f.x, f.y, f.z)/V[c];
+            KI[c] = cells_.beta[c]/V[c];
+        }
+        F->correctBoundaryConditions();
+        K->correctBoundaryConditions();
+    }
+}
+
+
+// * * * * * * * * * * * * * * * * Constructors  * * * * * * * * * * * * * * //
+
+Foam::demCoupling::demCoupling
+(
+    const fvMesh& mesh,
+    const dimensionedScalar& rho,
+    const dimensionedScalar& nu
+)
+:
+    mesh_(mesh),
+    dict_
+    (
+        IOobject
+        (
+            "couplingProperties",
+            mesh.time().constant(),
+            mesh,
+            IOobject::MUST_READ,
+            IOobject::NO_WRITE
+        )
+    ),
+    rho_(rho.value()),
+    mu_(rho.value()*nu.value()),
+    minPorosity_(dict_.lookupOrDefault<scalar>("minPorosity", 0.1)),
+    ddtPorosity_(dict_.lookupOrDefault<Switch>("ddtPorosity", true)),
+    inFluid_(0),
+    clampedCells_(0),
+    steps_(0)
+{
+    checkKeywords();
+    if (minPorosity_ <= 0 || minPorosity_ >= 1)
+    {
+        fatal(dict_, "constant/couplingProperties: minPorosity must be in (0, 1)");
+    }
+
+    try
+    {
+        soilcfd::LiggghtsOptions options;
+        options.script = fileName(dict_.get<fileName>("demScript")).expand();
+        options.logFile = dict_.lookupOrDefault<fileName>("demLog", "log.liggghts");
+        options.quietRuns = dict_.lookupOrDefault<Switch>("quietDem", true);
+        if (dict_.found("demVariables"))
+        {
+            const dictionary& vars = dict_.subDict("demVariables");
+            for (const entry& e : vars)
+            {
+                OStringStream os;
+                os.precision(17);
+                const ITstream& is = e.stream();
+                forAll(is, i) { os << is[i]; }
+                options.variables.push_back({e.keyword(), os.str()});
+            }
+        }
+        dem_ = soilcfd::startLiggghts(MPI_COMM_WORLD, options);
+        dem_->setFluidProperties(rho_, mu_);
+
+        const soilcfd::SubCycleSchedule schedule
+        (
+            dem_->timestep(), dem_->stepsPerCoupling()
+        );
+        if (mesh.time().controlDict().lookupOrDefault<Switch>("adjustTimeStep", false))
+        {
+            throw soilcfd::ConfigError
+            (
+                "system/controlDict: adjustTimeStep must be off: the CFD step is fixed to "
+                "'every' DEM steps"
+            );
+        }
+        schedule.checkCfdTimeStep
+        (
+            mesh.time().deltaTValue(),
+            "system/controlDict: deltaT",
+            "'" + dem_->fixCommand() + "' with the DEM timestep"
+        );
+
+        const soilcfd::PolyMesh view = meshView(mesh);
+        locator_ = soilcfd::makeLocator
+        (
+            view,
+            dict_.lookupOrDefault<word>("locate", "auto"),
+            "constant/couplingProperties: locate"
+        );
+        voidFraction_ = soilcfd::VoidFractionRegistry::instance().create
+        (
+            dict_.lookupOrDefault<word>("voidFraction", "centre"),
+            "constant/couplingProperties: voidFraction"
+        );
+        map_.reset(new soilcfd::CouplingMap(*locator_, *voidFraction_, MPI_COMM_WORLD));
+
+        Info<< "Coupling: " << dem_->fixCommand().c_str() << nl
+            << "    model " << soilcfd::toString(dem_->formulation())
+            << ", dt_DEM " << dem_->timestep()
+            << " s x " << dem_->stepsPerCoupling() << " steps = deltaT "
+            << schedule.couplingInterval() << " s" << nl
+            << "    void fraction "
+            << dict_.lookupOrDefault<word>("voidFraction", "centre")
+            << ", locate " << locator_->name()
+            << ", dn/dt " << (ddtPorosity_ ? "on" : "off")
+            << ", particles " << label(dem_->globalCount()) << nl << endl;
+    }
+    catch (const soilcfd::ConfigError& e)
+    {
+        fatal(dict_, e.what());
+    }
+}
+
+
+Foam::demCoupling::~demCoupling()
+{}
+
+
+// * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
+
+void Foam::demCoupling::initialise
+(
+    volScalarField& n,
+    const volVectorField& U,
+    const volScalarField& p
+)
+{
+    mapToCells(n, nullptr, nullptr);
+    sampleFluid(U, n, p);
+}
+
+
+void Foam::demCoupling::evolve
+(
+    volScalarField& n,
+    volVectorField& F,
+    volScalarField& K
+)
+{
+    {
+        soilcfd::Timers::Scope t(timers_, soilcfd::Phase::DEM);
+        dem_->run(dem_->stepsPerCoupling());
+    }
+    mapToCells(n, &F, &K);
+    ++steps_;
+    if (clampedCells_ > 0)
+    {
+        WarningInFunction
+            << returnReduce(clampedCells_, sumOp<label>())
+            << " cells were fuller than minPorosity " << minPorosity_
+            << " at t = " << mesh_.time().timeName()
+            << "; n was set to the floor there. Larger cells or voidFraction divided"
+            << " avoid it." << endl;
+    }
+}
+
+
+void Foam::demCoupling::sampleFluid
+(
+    const volVectorField& U,
+    const volScalarField& n,
+    const volScalarField& p
+)
+{
+    soilcfd::LocalParticles local = dem_->particles();
+    soilcfd::FluidFields fields;
+    fields.U = reinterpret_cast<const double*>(U.primitiveField().cdata());
+    fields.porosity = n.primitiveField().cdata();
+
+    // Only model A's particles feel grad p' (in Pa/m): skip it for B.
+    tmp<volVectorField> gradP;
+    if (dem_->formulation() == soilcfd::Formulation::A)
+    {
+        soilcfd::Timers::Scope t(timers_, soilcfd::Phase::Forces);
+        gradP = rho_*fvc::grad(p);
+        fields.gradP = reinterpret_cast<const double*>(gradP().primitiveField().cdata());
+    }
+    map_->sampleFluid(fields, local, timers_);
+}
+
+
+Foam::tmp<Foam::volScalarField>
+Foam::demCoupling::ddtPorosity(const volScalarField& n) const
+{
+    if (ddtPorosity_)
+    {
+        return fvc::ddt(n);
+    }
+    return tmp<volScalarField>
+    (
+        new volScalarField
+        (
+            IOobject("ddtPorosity", mesh_.time().timeName(), mesh_),
+            mesh_,
+            dimensionedScalar("zero", dimless/dimTime, 0)
+        )
+    );
+}
+
+
+void Foam::demCoupling::finish(const scalar wallSeconds) const
+{
+    // Ranks differ; the master's table is the one shown (its phases add up).
+    Info<< nl << "Coupled " << steps_ << " CFD steps x " << dem_->stepsPerCoupling()
+        << " DEM steps" << nl << timers_.breakdown(wallSeconds).c_str() << endl;
+}
+
+
+void Foam::demCoupling::shutdown()
+{
+    map_.reset();
+    dem_.reset();
+}
+
+
+// ************************************************************************* //

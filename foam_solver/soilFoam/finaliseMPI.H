@@ -1,0 +1,5 @@
+if (mpiInitialisedHere)
+{
+    coupling.shutdown();
+    MPI_Finalize();
+}

@@ -1,0 +1,269 @@
+/* ----------------------------------------------------------------------
+   soilcfd - LIGGGHTS/OpenFOAM coupling for soils: fix couple/soil
+------------------------------------------------------------------------- */
+
+#include "fix_couple_soil.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_gravity.h"
+#include "memory.h"
+#include "modify.h"
+#include "update.h"
+#include "soilcfd/buoyancy.hpp"
+#include "soilcfd/dem_engine.hpp"
+#include "soilcfd/errors.hpp"
+
+using namespace LAMMPS_NS;
+using soilcfd::DragRecord;
+using soilcfd::FluidRecord;
+
+namespace {
+
+const char *const kUsage =
+    "allowed keywords: every N (DEM steps per CFD step, integer >= 1, default 100), "
+    "model A|B (default B), drag NAME (default difelice), buoyancy yes|no (default yes), "
+    "implicit yes|no (default yes)";
+
+bool parse_yes_no(const char *value, bool &out) {
+  if (strcmp(value, "yes") == 0) { out = true; return true; }
+  if (strcmp(value, "no") == 0) { out = false; return true; }
+  return false;
+}
+
+}  // namespace
+
+/* ---------------------------------------------------------------------- */
+
+FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg),
+  every_(100), model_(soilcfd::Formulation::B), drag_name("difelice"),
+  buoyancy_(true), implicit_(true), rho_fluid(0.0), mu_fluid(0.0),
+  fluid(NULL), dragsum(NULL), nsteps(0)
+{
+  gravity[0] = gravity[1] = gravity[2] = 0.0;
+  for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
+  command_ = "fix " + command_;
+
+  if (igroup != 0)
+    fail("group must be 'all': every particle occupies pore volume and feels the fluid");
+
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const char *key = arg[iarg];
+    if (iarg + 1 >= narg)
+      fail(std::string("keyword '") + key + "' needs a value; " + kUsage);
+    const char *value = arg[iarg + 1];
+    if (strcmp(key, "every") == 0) {
+      char *end = NULL;
+      long n = strtol(value, &end, 10);
+      if (*end != '\0' || n < 1 || n > 1000000)
+        fail(std::string("every '") + value + "': expected an integer >= 1 (DEM steps per CFD step)");
+      every_ = static_cast<int>(n);
+    } else if (strcmp(key, "model") == 0) {
+      try { model_ = soilcfd::parseFormulation(value, command_ + ": model"); }
+      catch (const soilcfd::ConfigError &e) { fail(e.what()); }
+    } else if (strcmp(key, "drag") == 0) {
+      drag_name = value;
+    } else if (strcmp(key, "buoyancy") == 0) {
+      if (!parse_yes_no(value, buoyancy_))
+        fail(std::string("buoyancy '") + value + "': allowed: yes, no");
+    } else if (strcmp(key, "implicit") == 0) {
+      if (!parse_yes_no(value, implicit_))
+        fail(std::string("implicit '") + value + "': allowed: yes, no");
+    } else {
+      fail(std::string("unknown keyword '") + key + "'; " + kUsage);
+    }
+  }
+  try { drag_ = soilcfd::DragRegistry::instance().create(drag_name, command_ + ": drag"); }
+  catch (const soilcfd::ConfigError &e) { fail(e.what()); }
+
+  if (!atom->radius_flag || !atom->rmass_flag)
+    fail("needs per-particle radius and mass: use 'atom_style sphere' or 'granular'");
+
+  // Per-atom fluid state and drag sums travel with their atoms (sorting, migration).
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  create_attribute = 1;
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+FixCoupleSoil::~FixCoupleSoil()
+{
+  atom->delete_callback(id, 0);
+  memory->destroy(fluid);
+  memory->destroy(dragsum);
+}
+
+int FixCoupleSoil::setmask()
+{
+  return FixConst::POST_FORCE;
+}
+
+/* ---------------------------------------------------------------------- */
+
+void FixCoupleSoil::fail(const std::string &msg)
+{
+  const std::string full = command_ + ": " + msg;
+  // error->all prints only to LIGGGHTS' screen and log; stderr makes sure a user of the
+  // coupled solver sees it even when the DEM screen output is redirected.
+  if (comm->me == 0) fprintf(stderr, "ERROR: %s\n", full.c_str());
+  error->all(FLERR, full.c_str());
+  throw 0;  // not reached: error->all exits
+}
+
+void FixCoupleSoil::init()
+{
+  // Gravity comes from the script's own 'fix gravity', so it is stated once.
+  gravity[0] = gravity[1] = gravity[2] = 0.0;
+  bool found = false;
+  for (int i = 0; i < modify->nfix; i++) {
+    if (strcmp(modify->fix[i]->style, "gravity") == 0) {
+      static_cast<FixGravity *>(modify->fix[i])->get_gravity(gravity);
+      found = true;
+      break;
+    }
+  }
+  if (buoyancy_ && !found)
+    fail("buoyancy needs the gravity vector: add 'fix ID all gravity MAG vector X Y Z' "
+         "before this fix, or set 'buoyancy no'");
+}
+
+void FixCoupleSoil::setup(int)
+{
+  // The force at the start of a run (velocity Verlet's first half-kick) includes the
+  // fluid force; it is the same state as the last step of the previous run, so it is
+  // not summed again.
+  apply(false);
+}
+
+void FixCoupleSoil::post_force(int)
+{
+  apply(true);
+  ++nsteps;
+}
+
+void FixCoupleSoil::reset_accumulators()
+{
+  const int n = atom->nlocal;
+  for (int i = 0; i < n; i++)
+    for (int k = 0; k < DragRecord::size; k++) dragsum[i][k] = 0.0;
+  nsteps = 0;
+}
+
+void FixCoupleSoil::check_in_box(int i)
+{
+  const double *x = atom->x[i];
+  const double *lo = domain->boxlo, *hi = domain->boxhi;
+  for (int d = 0; d < 3; d++) {
+    if (domain->periodicity[d]) continue;
+    if (x[d] < lo[d] || x[d] > hi[d]) {
+      char buf[512];
+      const char axis = "xyz"[d];
+      snprintf(buf, sizeof buf,
+               "particle %ld left the DEM domain at step %ld: %c = %g m, box %c from %g to %g m. "
+               "Keep it in with a wall (fix wall/gran) or enlarge the region of create_box",
+               static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), axis, x[d],
+               axis, lo[d], hi[d]);
+      fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
+      error->one(FLERR, (command_ + ": " + buf).c_str());
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   drag (and buoyancy) from the current velocity and the frozen fluid state
+------------------------------------------------------------------------- */
+
+void FixCoupleSoil::apply(bool accumulate)
+{
+  double **v = atom->v;
+  double **f = atom->f;
+  double *radius = atom->radius;
+  double *rmass = atom->rmass;
+  const int nlocal = atom->nlocal;
+  const double dt = update->dt;
+
+  for (int i = 0; i < nlocal; i++) {
+    check_in_box(i);
+    const double *s = fluid[i];
+    if (s[FluidRecord::Cell] == 0.0) continue;  // not in the fluid: no force, no cost
+
+    const double n = s[FluidRecord::Porosity];
+    const double d = 2.0 * radius[i];
+    const double ur[3] = {s[FluidRecord::Ux] - v[i][0], s[FluidRecord::Uy] - v[i][1],
+                          s[FluidRecord::Uz] - v[i][2]};
+    const double slip = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
+    double beta = drag_->beta({d, rho_fluid, mu_fluid, n, slip}) * soilcfd::dragFactor(model_, n);
+    // Backward-Euler form of velocity Verlet's half-kick, v' = v + dt/(2m) beta (u - v'):
+    // the same as explicit drag when beta dt/m << 1, and bounded (no overshoot of the fluid
+    // velocity) for fine sand in a packing where m/beta is shorter than the sub-cycle.
+    if (implicit_) beta /= 1.0 + 0.5 * beta * dt / rmass[i];
+
+    const double fd[3] = {beta * ur[0], beta * ur[1], beta * ur[2]};
+    f[i][0] += fd[0];
+    f[i][1] += fd[1];
+    f[i][2] += fd[2];
+    if (buoyancy_) {
+      const double vol = soilcfd::sphereVolume(d);
+      for (int k = 0; k < 3; k++) {
+        double fb = -rho_fluid * vol * gravity[k];
+        if (model_ == soilcfd::Formulation::A) fb -= vol * s[FluidRecord::GradPx + k];
+        f[i][k] += fb;
+      }
+    }
+    if (accumulate) {
+      double *acc = dragsum[i];
+      acc[DragRecord::Fx] += fd[0];
+      acc[DragRecord::Fy] += fd[1];
+      acc[DragRecord::Fz] += fd[2];
+      acc[DragRecord::Beta] += beta;
+    }
+  }
+}
+
+/* ----------------------------------------------------------------------
+   per-atom arrays
+------------------------------------------------------------------------- */
+
+void FixCoupleSoil::grow_arrays(int nmax)
+{
+  memory->grow(fluid, nmax, FluidRecord::size, "couple/soil:fluid");
+  memory->grow(dragsum, nmax, DragRecord::size, "couple/soil:dragsum");
+}
+
+void FixCoupleSoil::copy_arrays(int i, int j, int)
+{
+  memcpy(fluid[j], fluid[i], sizeof(double) * FluidRecord::size);
+  memcpy(dragsum[j], dragsum[i], sizeof(double) * DragRecord::size);
+}
+
+void FixCoupleSoil::set_arrays(int i)
+{
+  memset(fluid[i], 0, sizeof(double) * FluidRecord::size);
+  memset(dragsum[i], 0, sizeof(double) * DragRecord::size);
+}
+
+int FixCoupleSoil::pack_exchange(int i, double *buf)
+{
+  memcpy(buf, fluid[i], sizeof(double) * FluidRecord::size);
+  memcpy(buf + FluidRecord::size, dragsum[i], sizeof(double) * DragRecord::size);
+  return FluidRecord::size + DragRecord::size;
+}
+
+int FixCoupleSoil::unpack_exchange(int nlocal, double *buf)
+{
+  memcpy(fluid[nlocal], buf, sizeof(double) * FluidRecord::size);
+  memcpy(dragsum[nlocal], buf + FluidRecord::size, sizeof(double) * DragRecord::size);
+  return FluidRecord::size + DragRecord::size;
+}
+
+double FixCoupleSoil::memory_usage()
+{
+  return static_cast<double>(atom->nmax) * (FluidRecord::size + DragRecord::size) * sizeof(double);
+}

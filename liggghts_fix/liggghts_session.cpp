@@ -1,0 +1,146 @@
+/* ----------------------------------------------------------------------
+   soilcfd - the in-process LIGGGHTS session
+------------------------------------------------------------------------- */
+
+#include "liggghts_session.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+
+#include "atom.h"
+#include "fix.h"
+#include "fix_couple_soil.h"
+#include "input.h"
+#include "lammps.h"
+#include "modify.h"
+#include "update.h"
+#include "soilcfd/errors.hpp"
+
+namespace {
+
+// LIGGGHTS 3.8 compiles its fix styles in and keeps the name -> creator map private
+// (Modify::fix_map). An explicit template instantiation may name a private member, which
+// yields a pointer-to-member to that map; inserting our creator before the input script is
+// read makes "couple/soil" a style like any other.
+using FixCreator = LAMMPS_NS::Fix *(*)(LAMMPS_NS::LAMMPS *, int, char **);
+using FixMapMember = std::map<std::string, FixCreator> *LAMMPS_NS::Modify::*;
+
+FixMapMember fixMapMember();
+template <FixMapMember Member>
+struct FixMapAccess {
+  friend FixMapMember fixMapMember() { return Member; }
+};
+template struct FixMapAccess<&LAMMPS_NS::Modify::fix_map>;
+
+LAMMPS_NS::Fix *createFixCoupleSoil(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  return new LAMMPS_NS::FixCoupleSoil(lmp, narg, arg);
+}
+
+// If LIGGGHTS stops the process during a quiet run (its error->all calls exit), point the
+// user at the message, which went to the log only.
+const char *gQuietLog = nullptr;
+void reportQuietExit() {
+  if (!gQuietLog) return;
+  std::fprintf(stderr, "LIGGGHTS stopped during the coupled run; its message is at the end of %s:\n",
+               gQuietLog);
+  std::ifstream log(gQuietLog);
+  std::string line, last[6];
+  int n = 0;
+  while (std::getline(log, line)) last[n++ % 6] = line;
+  for (int k = std::max(0, n - 6); k < n; ++k) std::fprintf(stderr, "  %s\n", last[k % 6].c_str());
+}
+
+class LiggghtsSession final : public soilcfd::DemEngine {
+ public:
+  LiggghtsSession(MPI_Comm comm, const soilcfd::LiggghtsOptions &opt) : options_(opt) {
+    if (!std::ifstream(opt.script))
+      throw soilcfd::ConfigError("LIGGGHTS input script '" + opt.script +
+                                 "' not found (couplingProperties: demScript, relative to the CFD case)");
+    std::vector<std::string> args = {"liggghts", "-log", opt.logFile};
+    for (const auto &v : opt.variables) {
+      args.push_back("-var");
+      args.push_back(v.first);
+      args.push_back(v.second);
+    }
+    std::vector<char *> argv;
+    for (auto &a : args) argv.push_back(&a[0]);
+    MPI_Comm_dup(comm, &comm_);
+    lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm_);
+    (lmp_->modify->*fixMapMember())->insert({"couple/soil", &createFixCoupleSoil});
+    lmp_->input->file(opt.script.c_str());
+
+    for (int i = 0; i < lmp_->modify->nfix; i++)
+      if (std::string(lmp_->modify->fix[i]->style) == "couple/soil") {
+        if (fix_) throw soilcfd::ConfigError(opt.script + ": more than one 'couple/soil' fix; use one");
+        fix_ = static_cast<LAMMPS_NS::FixCoupleSoil *>(lmp_->modify->fix[i]);
+      }
+    if (!fix_)
+      throw soilcfd::ConfigError(opt.script + ": no 'fix ID all couple/soil ...' command; the coupled "
+                                 "solver needs one (see README, The fix)");
+    std::atexit(reportQuietExit);
+  }
+
+  ~LiggghtsSession() override {
+    delete lmp_;
+    MPI_Comm_free(&comm_);
+  }
+
+  double timestep() const override { return lmp_->update->dt; }
+  int stepsPerCoupling() const override { return fix_->every(); }
+  soilcfd::Formulation formulation() const override { return fix_->model(); }
+  std::string fixCommand() const override { return fix_->command(); }
+  void setFluidProperties(double rho, double mu) override { fix_->set_fluid_properties(rho, mu); }
+  long long globalCount() const override { return static_cast<long long>(lmp_->atom->natoms); }
+
+  void run(int steps) override {
+    fix_->reset_accumulators();
+    char cmd[64];
+    // The first run sets LIGGGHTS up (neighbour lists, fix init); later ones continue.
+    std::snprintf(cmd, sizeof cmd, first_ ? "run %d" : "run %d pre no post no", steps);
+    first_ = false;
+    FILE *screen = lmp_->screen;
+    if (options_.quietRuns && screen) {
+      if (!devnull_) devnull_ = std::fopen("/dev/null", "w");
+      lmp_->screen = devnull_;
+      gQuietLog = options_.logFile.c_str();
+    }
+    lmp_->input->one(cmd);
+    lmp_->screen = screen;
+    gQuietLog = nullptr;
+  }
+
+  soilcfd::LocalParticles particles() override {
+    soilcfd::LocalParticles p;
+    LAMMPS_NS::Atom *atom = lmp_->atom;
+    p.count = atom->nlocal;
+    if (p.count > 0) {
+      p.x = atom->x[0];
+      p.v = atom->v[0];
+      p.radius = atom->radius;
+    }
+    p.drag = fix_->drag_data();
+    p.fluid = fix_->fluid_data();
+    p.stepsAccumulated = fix_->steps_accumulated();
+    return p;
+  }
+
+ private:
+  soilcfd::LiggghtsOptions options_;
+  MPI_Comm comm_;
+  LAMMPS_NS::LAMMPS *lmp_ = nullptr;
+  LAMMPS_NS::FixCoupleSoil *fix_ = nullptr;
+  FILE *devnull_ = nullptr;
+  bool first_ = true;
+};
+
+}  // namespace
+
+namespace soilcfd {
+
+std::unique_ptr<DemEngine> startLiggghts(MPI_Comm comm, const LiggghtsOptions &options) {
+  return std::make_unique<LiggghtsSession>(comm, options);
+}
+
+}  // namespace soilcfd
