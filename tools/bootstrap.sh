@@ -8,7 +8,7 @@ set -euo pipefail
 
 FOAM_SRC=${SOILCFD_FOAM_SRC:-/opt/soilcfd/openfoam-1912-src}
 PACKAGES=(liggghts libliggghts-dev openfoam libopenfoam libopenmpi-dev openmpi-bin
-          cmake g++ make libgtest-dev python3-matplotlib python3-numpy dpkg-dev)
+          cmake g++ make libgtest-dev python3-matplotlib python3-numpy python3-scipy dpkg-dev)
 
 say() { echo "[bootstrap] $*"; }
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"

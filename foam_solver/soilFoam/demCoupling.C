@@ -146,7 +146,13 @@ Foam::demCoupling::demCoupling
                 OStringStream os;
                 os.precision(17);
                 const ITstream& is = e.stream();
-                forAll(is, i) { os << is[i]; }
+                forAll(is, i)
+                {
+                    if (i) os << ' ';
+                    // Strings go to LIGGGHTS without OpenFOAM's quotes
+                    if (is[i].isString()) os << is[i].stringToken().c_str();
+                    else os << is[i];
+                }
                 options.variables.push_back({e.keyword(), os.str()});
             }
         }

@@ -1,0 +1,53 @@
+# Helpers shared by every case's Allrun (source it). Cases keep their physics in their own
+# files; this only builds, copies the case to a work folder and starts the programs.
+
+root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+source "$root/tools/foam-env.sh"
+PYTHON=/usr/bin/python3     # Debian's, which has numpy and matplotlib
+SOILFOAM="$root/build/bin/soilFoam"
+
+die() { echo "ERROR: $*" >&2; exit 2; }
+
+# Builds (and installs what is missing) unless SOILCFD_SKIP_BUILD=1.
+ensure_built() {
+  if [ "${SOILCFD_SKIP_BUILD:-0}" != 1 ] || [ ! -x "$SOILFOAM" ]; then
+    bash "$root/tools/build.sh"
+  fi
+}
+
+# fresh_run_dir CASE_DIR RUN_DIR: copies CFD/ and DEM/ of the case into RUN_DIR.
+fresh_run_dir() {
+  local case_dir=$1 run_dir=$2
+  [ -d "$case_dir/CFD" ] || die "$case_dir: no CFD/ folder (an OpenFOAM case is needed)"
+  [ -d "$case_dir/DEM" ] || die "$case_dir: no DEM/ folder (the LIGGGHTS script is needed)"
+  rm -rf "$run_dir"
+  mkdir -p "$run_dir"
+  cp -r "$case_dir/CFD" "$case_dir/DEM" "$run_dir/"
+}
+
+# set_entry FILE KEY VALUE: sets a one-line top-level entry 'KEY value;' (foamDictionary
+# would do it too, at a second of start-up per call).
+set_entry() {
+  local file=$1 key=$2 value=$3
+  grep -qE "^[[:space:]]*$key[[:space:]]" "$file" || die "$file: no entry '$key' to set"
+  case "$value" in "{"*) ;; *) value="$value;" ;; esac
+  VALUE="$value" KEY="$key" perl -0pi -e 's/^(\s*)\Q$ENV{KEY}\E(\s+)(\{[^}]*\}|[^;\n]*;)/$1$ENV{KEY}$2$ENV{VALUE}/m' "$file"
+}
+
+# run_solver RUN_DIR NP: blockMesh, (decomposePar,) soilFoam; logs in RUN_DIR/CFD.
+run_solver() {
+  local run_dir=$1 np=${2:-1}
+  ( cd "$run_dir/CFD"
+    blockMesh > log.blockMesh 2>&1 || { tail -20 log.blockMesh >&2; die "blockMesh failed in $run_dir/CFD"; }
+    if [ "$np" -gt 1 ]; then
+      set_entry system/decomposeParDict numberOfSubdomains "$np"
+      set_entry system/decomposeParDict method simple
+      set_entry system/decomposeParDict coeffs "{ n (1 1 $np); }"
+      decomposePar -force > log.decomposePar 2>&1 || { tail -20 log.decomposePar >&2; die "decomposePar failed"; }
+      mpirun --oversubscribe -np "$np" "$SOILFOAM" -parallel 2>&1 | tee log.soilFoam | grep -E '^progress|ERROR|FATAL|^--> ' || true
+    else
+      "$SOILFOAM" 2>&1 | tee log.soilFoam | grep -E '^progress|ERROR|FATAL|^--> ' || true
+    fi
+    grep -q '^End' log.soilFoam || { tail -30 log.soilFoam >&2; die "soilFoam did not finish; log: $run_dir/CFD/log.soilFoam"; }
+    sed -n '/^Timing breakdown/,/total/p' log.soilFoam )
+}
