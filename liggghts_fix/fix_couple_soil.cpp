@@ -110,9 +110,9 @@ int FixCoupleSoil::setmask()
 void FixCoupleSoil::fail(const std::string &msg)
 {
   const std::string full = command_ + ": " + msg;
-  // error->all prints only to LIGGGHTS' screen and log; stderr makes sure a user of the
-  // coupled solver sees it even when the DEM screen output is redirected.
-  if (comm->me == 0) fprintf(stderr, "ERROR: %s\n", full.c_str());
+  // error->all prints to LIGGGHTS' screen and log; during soilFoam's quiet runs the screen
+  // is not the terminal, so the message goes to stderr too.
+  if (comm->me == 0 && screen != stdout) fprintf(stderr, "ERROR: %s\n", full.c_str());
   error->all(FLERR, full.c_str());
   throw 0;  // not reached: error->all exits
 }
@@ -170,7 +170,7 @@ void FixCoupleSoil::check_in_box(int i)
                "Keep it in with a wall (fix wall/gran) or enlarge the region of create_box",
                static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), axis, x[d],
                axis, lo[d], hi[d]);
-      fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
+      if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
       error->one(FLERR, (command_ + ": " + buf).c_str());
     }
   }

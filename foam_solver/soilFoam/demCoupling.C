@@ -19,10 +19,11 @@ const Foam::wordList allowedKeywords
     "quietDem", "demLog", "demVariables"
 });
 
-// A ConfigError from the adapter becomes OpenFOAM's one fatal message.
-[[noreturn]] void fatal(const Foam::IOdictionary& dict, const std::string& msg)
+// A ConfigError from the adapter becomes OpenFOAM's one fatal message; the message
+// already names its file (or command) and keyword.
+[[noreturn]] void fatal(const std::string& msg)
 {
-    FatalIOErrorInFunction(dict) << msg.c_str() << Foam::exit(Foam::FatalIOError);
+    FatalErrorInFunction << msg.c_str() << Foam::exit(Foam::FatalError);
     std::abort();
 }
 
@@ -41,7 +42,6 @@ void Foam::demCoupling::checkKeywords() const
             for (const word& k : allowedKeywords) allowed += (allowed.empty() ? "" : ", ") + k;
             fatal
             (
-                dict_,
                 "constant/couplingProperties: unknown keyword '" + key
               + "'; allowed: " + allowed
             );
@@ -129,7 +129,7 @@ Foam::demCoupling::demCoupling
     checkKeywords();
     if (minPorosity_ <= 0 || minPorosity_ >= 1)
     {
-        fatal(dict_, "constant/couplingProperties: minPorosity must be in (0, 1)");
+        fatal("constant/couplingProperties: minPorosity must be in (0, 1)");
     }
 
     try
@@ -205,7 +205,7 @@ Foam::demCoupling::demCoupling
     }
     catch (const soilcfd::ConfigError& e)
     {
-        fatal(dict_, e.what());
+        fatal(e.what());
     }
 }
 

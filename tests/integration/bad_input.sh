@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# Bad input gets one clear error naming the file or command, the keyword and what is
+# allowed, and the run stops (non-zero exit) without losing what was already written.
+# Each check edits a fresh copy of the settling case, runs soilFoam and greps its output.
+set -uo pipefail
+out=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
+source "$root/tools/case-functions.sh"
+case_dir="$root/cases/settling"
+failures=0; passed=0
+
+# expect_error NAME EDIT_COMMAND PATTERN... : the run must fail and print every PATTERN.
+expect_error() {
+  local name=$1 edit=$2; shift 2
+  local run="$out/$name"
+  fresh_run_dir "$case_dir" "$run"
+  mkdir -p "$run/results"
+  ( cd "$run/CFD" && blockMesh > log.blockMesh 2>&1 && eval "$edit" )
+  ( cd "$run/CFD" && timeout 120 "$SOILFOAM" > log.soilFoam 2>&1 )
+  local rc=$?
+  if [ $rc -eq 0 ]; then
+    echo "FAIL $name: soilFoam exited 0"; failures=$((failures + 1)); return
+  fi
+  for pattern in "$@"; do
+    if ! grep -qF -- "$pattern" "$run/CFD/log.soilFoam"; then
+      echo "FAIL $name: message lacks '$pattern'"; sed -n '/ERROR\|FATAL/,+4p' "$run/CFD/log.soilFoam" | head -8
+      failures=$((failures + 1)); return
+    fi
+  done
+  echo "ok   $name: $(grep -m1 -E 'ERROR|unknown|does not|left|not found|must' "$run/CFD/log.soilFoam" | cut -c1-160)"
+  passed=$((passed + 1))
+}
+
+script=../DEM/in.settling
+expect_error unknown_fix_keyword \
+  "sed -i 's/couple\/soil every \${every}/couple\/soil every \${every} dragg difelice/' $script" \
+  "fix cfd all couple/soil" "unknown keyword 'dragg'" "allowed keywords: every N"
+expect_error malformed_every \
+  "sed -i 's/couple\/soil every \${every}/couple\/soil every ten/' $script" \
+  "every 'ten'" "integer >= 1"
+expect_error unknown_model \
+  "sed -i 's/model B/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
+expect_error unknown_drag \
+  "sed -i 's/drag difelice/drag ergun/' $script" "drag: unknown value 'ergun'" "difelice (" "stokes ("
+expect_error unknown_dictionary_keyword \
+  "sed -i 's/^voidFraction /voidfraction /' constant/couplingProperties" \
+  "couplingProperties: unknown keyword 'voidfraction'" "allowed: demScript, voidFraction"
+expect_error bad_void_fraction \
+  "sed -i 's/^voidFraction  centre/voidFraction  gauss/' constant/couplingProperties" \
+  "voidFraction: unknown value 'gauss'" "centre (" "divided ("
+expect_error missing_dem_script \
+  "sed -i 's#in.settling#in.nothere#' constant/couplingProperties" \
+  "LIGGGHTS input script '../DEM/in.nothere' not found" "demScript"
+expect_error missing_entry \
+  "sed -i '/^demScript/d' constant/couplingProperties" "demScript" "couplingProperties"
+expect_error inconsistent_time_steps \
+  "sed -i 's/^deltaT .*/deltaT 2e-3;/' system/controlDict" \
+  "system/controlDict: deltaT = 0.002 s does not match" "100 DEM steps x 1e-05 s = 0.001 s" "every"
+
+# A particle leaving the DEM domain: the box top is lowered below the release point... no:
+# the particle is thrown sideways out of the box. Rows of trajectory.csv written before the
+# error must still be there.
+expect_error particle_leaves_domain \
+  "sed -i 's/^velocity        all set 0.0 0.0 0.0/velocity all set 0.5 0.0 0.0/' $script" \
+  "particle 1 left the DEM domain" "fix wall/gran"
+rows=$(wc -l < "$out/particle_leaves_domain/results/trajectory.csv" 2>/dev/null || echo 0)
+if [ "$rows" -gt 10 ]; then echo "ok   particle_leaves_domain: $rows trajectory rows kept"; passed=$((passed + 1))
+else echo "FAIL particle_leaves_domain: trajectory rows lost ($rows)"; failures=$((failures + 1)); fi
+
+# A missing case folder, as the user meets it through Allrun.
+if msg=$("$case_dir/Allrun" --out "$out/nocase" --smoke --cell 2>&1); then
+  echo "FAIL allrun_bad_option: exit 0"; failures=$((failures + 1))
+else echo "ok   allrun_bad_option: $(echo "$msg" | tail -1)"; passed=$((passed + 1)); fi
+if msg=$(cd "$out" && "$SOILFOAM" -case "$out/no-such-case" 2>&1); then
+  echo "FAIL missing_case_folder: exit 0"; failures=$((failures + 1))
+elif echo "$msg" | grep -q "no-such-case"; then echo "ok   missing_case_folder: names the folder"; passed=$((passed + 1))
+else echo "FAIL missing_case_folder: message does not name the folder"; failures=$((failures + 1)); fi
+
+echo "bad_input: $passed passed, $failures failed"
+[ "$failures" -eq 0 ]
