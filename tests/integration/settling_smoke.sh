@@ -9,12 +9,13 @@
 # while the sphere crosses it). Their sum is bounded by 1 %, the issue's target.
 #
 # With a reference folder (serial run) as 3rd argument, also asserts that the trajectory
-# is the same as that run's to 1e-6 m/s: the parallel exchange must not change the physics.
+# is the same as that run's to 0.1 % of v_t (1.4e-4 m/s): the exchange must not change the
+# physics, and the only difference left is the linear solvers' (PCG iterates depend on the
+# decomposition; the non-final pressure correctors stop at relTol 0.01).
 set -euo pipefail
 out=$1; np=$2; ref=${3:-}
 root=$(cd "$(dirname "$0")/../.." && pwd)
-"$root/cases/settling/Allrun" --smoke -np "$np" --out "$out"
-/usr/bin/python3 "$root/cases/settling/compare.py" "$out" --check-terminal 0.01
+"$root/cases/settling/Allrun" --smoke -np "$np" --out "$out" --check 0.01
 if [ -n "$ref" ]; then
   /usr/bin/python3 - "$ref/trajectory.csv" "$out/trajectory.csv" <<'PY'
 import csv, sys
@@ -23,6 +24,6 @@ b = list(csv.DictReader(open(sys.argv[2])))
 assert len(a) == len(b) and len(a) > 100, (len(a), len(b))
 dv = max(abs(float(x["vz"]) - float(y["vz"])) for x, y in zip(a, b))
 print(f"max |vz(np) - vz(serial)| = {dv:.3e} m/s over {len(a)} samples")
-sys.exit(0 if dv < 1e-6 else f"FAIL: parallel trajectory differs from serial by {dv} m/s")
+sys.exit(0 if dv < 1.4e-4 else f"FAIL: parallel trajectory differs from serial by {dv} m/s")
 PY
 fi
