@@ -34,7 +34,6 @@ while (pimple.correctNonOrthogonal())
     }
 }
 
-#include "porosityContinuityErrs.H"
 
 U = HbyA - rAU*(modelA ? porosity : unity)*fvc::grad(p);
 U.correctBoundaryConditions();

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "soilcfd/buoyancy.hpp"
 #include "soilcfd/drag.hpp"
 #include "soilcfd/formulation.hpp"
 
@@ -92,6 +93,22 @@ TEST(Formulation, AMultipliesByPorosityAndBadNamesAreRejected) {
   EXPECT_DOUBLE_EQ(dragFactor(Formulation::B, 0.4), 1.0);
   EXPECT_EQ(parseFormulation("A", "x"), Formulation::A);
   EXPECT_THROW(parseFormulation("C", "fix couple/soil: model"), ConfigError);
+}
+
+}  // namespace
+}  // namespace soilcfd
+
+namespace soilcfd {
+namespace {
+
+TEST(Buoyancy, IsMinusDisplacedFluidWeight) {
+  // Seed eq. (6): |F_b| = (1/6) pi rho_f d^3 g, against gravity.
+  const Vec3 g{0.0, 0.0, -9.81};
+  const Vec3 fb = buoyancy(2e-3, 1000.0, g);
+  const double expected = M_PI / 6.0 * 1000.0 * 8e-9 * 9.81;
+  EXPECT_NEAR(fb.z, expected, 1e-15);
+  EXPECT_EQ(fb.x, 0.0);
+  EXPECT_EQ(fb.y, 0.0);
 }
 
 }  // namespace

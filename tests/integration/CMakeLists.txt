@@ -1,14 +1,20 @@
 # Coupled integration tests: real Debian LIGGGHTS, OpenFOAM and Open MPI, started as a
 # user starts them (through the case's Allrun or soilFoam itself).
 set(OUT ${CMAKE_BINARY_DIR}/test-runs)
+set(SMOKE bash ${CMAKE_CURRENT_SOURCE_DIR}/settling_smoke.sh)
 
-add_test(NAME settling_smoke_serial
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/settling_smoke.sh ${OUT}/settling-serial 1)
-add_test(NAME settling_smoke_parallel
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/settling_smoke.sh ${OUT}/settling-np2 2 ${OUT}/settling-serial)
-add_test(NAME bad_input
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${OUT}/bad-input)
+# Terminal velocity within 1 % of the analytical value (tolerance: settling_smoke.sh)
+add_test(NAME settling_smoke_serial COMMAND ${SMOKE} ${OUT}/settling-serial 1 "")
+add_test(NAME settling_smoke_model_A COMMAND ${SMOKE} ${OUT}/settling-model-A 1 "" --model A)
+# Same trajectory as serial: 2 ranks to the linear solvers' convergence; the general
+# locator finds the same cells as the structured one, so to round-off.
+add_test(NAME settling_smoke_parallel COMMAND ${SMOKE} ${OUT}/settling-np2 2 ${OUT}/settling-serial)
+add_test(NAME settling_general_locate COMMAND ${SMOKE} ${OUT}/settling-general 1 ${OUT}/settling-serial --locate general)
+set_tests_properties(settling_general_locate PROPERTIES ENVIRONMENT "SETTLING_TRAJECTORY_TOL=1e-12;SOILCFD_SKIP_BUILD=1")
+add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${OUT}/bad-input)
 
-set_tests_properties(settling_smoke_parallel PROPERTIES DEPENDS settling_smoke_serial)
-set_tests_properties(settling_smoke_serial settling_smoke_parallel bad_input
-                     PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
+set_tests_properties(settling_smoke_parallel settling_general_locate PROPERTIES DEPENDS settling_smoke_serial)
+set_tests_properties(settling_smoke_serial settling_smoke_model_A settling_smoke_parallel bad_input
+                     PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1")
+set_tests_properties(settling_smoke_serial settling_smoke_model_A settling_smoke_parallel
+                     settling_general_locate bad_input PROPERTIES LABELS integration TIMEOUT 600)

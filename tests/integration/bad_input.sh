@@ -39,7 +39,7 @@ expect_error malformed_every \
   "sed -i 's/couple\/soil every \${every}/couple\/soil every ten/' $script" \
   "every 'ten'" "integer >= 1"
 expect_error unknown_model \
-  "sed -i 's/model B/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
+  "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \
   "sed -i 's/drag difelice/drag ergun/' $script" "drag: unknown value 'ergun'" "difelice (" "stokes ("
 expect_error unknown_dictionary_keyword \

@@ -13,17 +13,18 @@
 # physics, and the only difference left is the linear solvers' (PCG iterates depend on the
 # decomposition; the non-final pressure correctors stop at relTol 0.01).
 set -euo pipefail
-out=$1; np=$2; ref=${3:-}
+out=$1; np=$2; ref=${3:-}; shift 3 || shift $#   # further arguments go to Allrun
 root=$(cd "$(dirname "$0")/../.." && pwd)
-"$root/cases/settling/Allrun" --smoke -np "$np" --out "$out" --check 0.01
+"$root/cases/settling/Allrun" --smoke -np "$np" --out "$out" --check 0.01 "$@"
 if [ -n "$ref" ]; then
-  /usr/bin/python3 - "$ref/trajectory.csv" "$out/trajectory.csv" <<'PY'
+  /usr/bin/python3 - "$ref/trajectory.csv" "$out/trajectory.csv" "${SETTLING_TRAJECTORY_TOL:-1.4e-4}" <<'PY'
 import csv, sys
 a = list(csv.DictReader(open(sys.argv[1])))
 b = list(csv.DictReader(open(sys.argv[2])))
 assert len(a) == len(b) and len(a) > 100, (len(a), len(b))
 dv = max(abs(float(x["vz"]) - float(y["vz"])) for x, y in zip(a, b))
 print(f"max |vz(np) - vz(serial)| = {dv:.3e} m/s over {len(a)} samples")
-sys.exit(0 if dv < 1.4e-4 else f"FAIL: parallel trajectory differs from serial by {dv} m/s")
+tol = float(sys.argv[3])
+sys.exit(0 if dv <= tol else f"FAIL: parallel trajectory differs from serial by {dv} m/s")
 PY
 fi
