@@ -32,7 +32,8 @@ void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells,
   const double* rec = nullptr;  // Record-layout view of the particles seen here
   {
     Timers::Scope t(timers, Phase::Exchange);
-    std::vector<double> mine(static_cast<std::size_t>(local.count) * Record::size);
+    std::vector<double>& mine = size_ == 1 ? gathered_ : sendBuffer_;
+    mine.resize(static_cast<std::size_t>(local.count) * Record::size);
     for (int i = 0; i < local.count; ++i) {
       double* r = &mine[static_cast<std::size_t>(i) * Record::size];
       std::memcpy(r, local.x + 3 * i, 3 * sizeof(double));
@@ -42,7 +43,6 @@ void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells,
       r[Record::HintCell] = local.fluid[FluidRecord::size * i + FluidRecord::Cell];
     }
     if (size_ == 1) {
-      gathered_.swap(mine);
       total_ = local.count;
       localOffset_ = 0;
     } else {
@@ -72,7 +72,8 @@ void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells,
     }
   }
 
-  std::vector<double> norm(2 * static_cast<std::size_t>(total_), 0.0);  // insideShare, centre found
+  std::vector<double>& norm = norm_;  // per particle: insideShare, centre found
+  norm.assign(2 * static_cast<std::size_t>(total_), 0.0);
   {
     Timers::Scope t(timers, Phase::VoidFraction);
     shares_.clear();
@@ -114,7 +115,7 @@ void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells,
 void CouplingMap::sampleFluid(const FluidFields& fields, LocalParticles& local, Timers& timers) {
   Timers::Scope t(timers, Phase::Exchange);
   const int width = FluidRecord::size;
-  std::vector<double> all;
+  std::vector<double>& all = sendBuffer_;
   double* out = local.fluid;
   if (size_ > 1) {
     all.assign(static_cast<std::size_t>(total_) * width, 0.0);

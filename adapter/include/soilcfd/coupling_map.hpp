@@ -54,7 +54,9 @@ class CouplingMap {
   int rank_ = 0, size_ = 1;
   // The particles as this rank sees them in the current step (all of them in parallel).
   int total_ = 0, localOffset_ = 0;
-  std::vector<double> gathered_;  // Record::size per particle (parallel only)
+  std::vector<double> gathered_;    // Record::size per particle seen here
+  std::vector<double> sendBuffer_;  // this rank's records (parallel), fluid states coming back
+  std::vector<double> norm_;
   std::vector<int> counts_, displs_;
   std::vector<int> centreCell_;   // this rank's cell of each seen particle, or -1
   std::vector<CellShare> shares_;
