@@ -190,6 +190,16 @@ Foam::demCoupling::demCoupling
             dict_.lookupOrDefault<word>("voidFraction", "centre"),
             "constant/couplingProperties: voidFraction"
         );
+        if (voidFraction_->needsLattice() && !locator_->lattice())
+        {
+            throw soilcfd::ConfigError
+            (
+                "constant/couplingProperties: voidFraction '"
+              + dict_.lookupOrDefault<word>("voidFraction", "centre")
+              + "' needs a mesh that is a uniform box lattice of cells (blockMesh, one block);"
+                " this mesh is not one, or locate is 'general'. Use centre or divided"
+            );
+        }
         map_.reset(new soilcfd::CouplingMap(*locator_, *voidFraction_, MPI_COMM_WORLD));
 
         Info<< "Coupling: " << dem_->fixCommand().c_str() << nl

@@ -54,6 +54,8 @@ TEST_P(VoidFraction, ConservesVolumeOnHexLatticeIncludingStraddlersAndWallPokers
 }
 
 TEST_P(VoidFraction, ConservesVolumeOnTetMesh) {
+  if (VoidFractionRegistry::instance().create(GetParam(), "t")->needsLattice())
+    GTEST_SKIP() << GetParam() << " works on box lattices only";
   test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 3, 3, 3};
   const PolyMesh mesh = test::tetMesh(s);
   PolyMeshLocator loc(mesh);
@@ -62,7 +64,43 @@ TEST_P(VoidFraction, ConservesVolumeOnTetMesh) {
   EXPECT_NEAR(mapped, expected, 1e-12 * expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, VoidFraction, ::testing::Values("centre", "divided"));
+INSTANTIATE_TEST_SUITE_P(Models, VoidFraction, ::testing::Values("centre", "divided", "trilinear"));
+
+TEST(Trilinear, PorosityFollowsACompressingChainContinuously) {
+  // A chain of spheres of spacing s along z in a column of cells of height h = 5 s: each
+  // cell holds exactly 5 particle volumes whatever the offset; compressing the chain by a
+  // small strain raises the solid volume in the cells it still covers, with no jump.
+  test::BoxSpec s{{0, 0, 0}, {1, 1, 5}, 1, 1, 10};
+  const PolyMesh mesh = test::hexMesh(s);
+  auto loc = makeLocator(mesh, "auto", "t");
+  auto vf = VoidFractionRegistry::instance().create("trilinear", "t");
+  ASSERT_TRUE(vf->needsLattice());
+  auto cellLoad = [&](double strain, double offset) {
+    std::vector<double> load(mesh.nCells(), 0.0);
+    std::vector<CellShare> out;
+    for (int i = 0; i < 50; ++i) {
+      const Vec3 x{0.5, 0.5, (offset + i) * (1 - strain)};
+      out.clear();
+      vf->distribute(x, 0.5, loc->locate(x, -1), *loc, out);
+      for (const auto& c : out) load[c.cell] += c.share;
+    }
+    return load;
+  };
+  for (double offset : {0.5, 0.13, 0.77}) {
+    const auto l = cellLoad(0.0, offset);
+    for (int c = 1; c < 9; ++c) EXPECT_NEAR(l[c], 5.0, 1e-12) << "offset " << offset << " cell " << c;
+  }
+  // Strain 1e-3: cells well inside the chain gain 5e-3 particle volumes, smoothly.
+  const auto a = cellLoad(0.0, 0.5), b = cellLoad(1e-3, 0.5);
+  EXPECT_NEAR(b[3] - a[3], 5.0 * 1e-3 / (1 - 1e-3), 2e-4);
+}
+
+TEST(Trilinear, RefusesGeneralMeshes) {
+  test::BoxSpec s;
+  const PolyMesh tet = test::tetMesh(s);
+  PolyMeshLocator loc(tet);
+  EXPECT_EQ(loc.lattice(), nullptr);
+}
 
 TEST(Divided, StraddlingParticleIsSharedSymmetrically) {
   // A sphere centred on the face between two cells gives each half of its volume.

@@ -26,9 +26,14 @@ struct Box {
   }
 };
 
+class StructuredGridLocator;
+
 class CellLocator {
  public:
   virtual ~CellLocator() = default;
+  // The box lattice behind this locator, or null for a general mesh (models that need
+  // cell-centre geometry, such as trilinear void fraction, ask for it).
+  virtual const StructuredGridLocator* lattice() const { return nullptr; }
   // The cell holding x, or -1 if x is outside the mesh. `hint` is a cell near x (the cell
   // found at the previous coupling step) or -1.
   virtual int locate(Vec3 x, int hint) const = 0;
@@ -55,6 +60,12 @@ class StructuredGridLocator final : public CellLocator {
                         std::vector<int> cellOfLattice);
   int locate(Vec3 x, int hint) const override;
   const char* name() const override { return "structured"; }
+  const StructuredGridLocator* lattice() const override { return this; }
+
+  Vec3 origin() const { return origin_; }
+  Vec3 spacing() const { return spacing_; }
+  int n(int axis) const { return axis == 0 ? nx_ : axis == 1 ? ny_ : nz_; }
+  int cellAt(int i, int j, int k) const { return cellOfLattice_[i + nx_ * (j + ny_ * k)]; }
 
   // Recognises a uniform box lattice; returns nullptr for any other mesh.
   static std::unique_ptr<StructuredGridLocator> detect(const PolyMesh& mesh);

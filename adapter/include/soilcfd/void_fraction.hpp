@@ -25,6 +25,8 @@ class VoidFractionModel {
   // `centreCell` (-1 if not in this mesh); returns the sum of the shares appended.
   virtual double distribute(Vec3 centre, double radius, int centreCell, const CellLocator& locator,
                             std::vector<CellShare>& out) const = 0;
+  // True if the model needs a box-lattice mesh (CellLocator::lattice() not null).
+  virtual bool needsLattice() const { return false; }
 };
 
 using VoidFractionRegistry = Registry<VoidFractionModel>;

@@ -1,0 +1,56 @@
+// Trilinear method (CFDEM's "trilinear"): the particle's volume goes to the 8 cell centres
+// around it with trilinear (hat-function) weights, clamped at the mesh boundary.
+//
+// Why: the porosity then moves continuously with the particles. A column that compresses
+// by a fraction of a particle diameter changes no cell's particle count, so with the centre
+// or divided methods dn/dt = 0 and no pore water is expelled; with trilinear weights the
+// porosity follows the compaction (a uniform chain of spacing s gives exactly h/s particles
+// per cell for any offset when s divides the cell size h), which consolidation needs.
+// Needs a uniform box lattice of cells.
+#include <cmath>
+
+#include "soilcfd/void_fraction.hpp"
+
+namespace soilcfd {
+namespace {
+
+class Trilinear final : public VoidFractionModel {
+ public:
+  bool needsLattice() const override { return true; }
+
+  double distribute(Vec3 centre, double, int centreCell, const CellLocator& locator,
+                    std::vector<CellShare>& out) const override {
+    const StructuredGridLocator* grid = locator.lattice();
+    if (centreCell < 0 || !grid) return 0.0;
+    const double x[3] = {centre.x, centre.y, centre.z};
+    const double o[3] = {grid->origin().x, grid->origin().y, grid->origin().z};
+    const double h[3] = {grid->spacing().x, grid->spacing().y, grid->spacing().z};
+    int lo[3], hi[3];
+    double w[3];
+    for (int a = 0; a < 3; ++a) {
+      const double f = (x[a] - o[a]) / h[a] - 0.5;  // in cell-centre units
+      const int i = static_cast<int>(std::floor(f));
+      w[a] = f - i;
+      lo[a] = i < 0 ? 0 : (i >= grid->n(a) ? grid->n(a) - 1 : i);
+      hi[a] = i + 1 >= grid->n(a) ? grid->n(a) - 1 : (i + 1 < 0 ? 0 : i + 1);
+    }
+    const std::size_t first = out.size();
+    for (int c = 0; c < 8; ++c) {
+      const int ii = (c & 1) ? hi[0] : lo[0], jj = (c & 2) ? hi[1] : lo[1], kk = (c & 4) ? hi[2] : lo[2];
+      const double share = ((c & 1) ? w[0] : 1 - w[0]) * ((c & 2) ? w[1] : 1 - w[1]) * ((c & 4) ? w[2] : 1 - w[2]);
+      if (share <= 0.0) continue;
+      const int cell = grid->cellAt(ii, jj, kk);
+      bool merged = false;
+      for (std::size_t k = first; k < out.size(); ++k)
+        if (out[k].cell == cell) { out[k].share += share; merged = true; break; }
+      if (!merged) out.push_back({cell, share});
+    }
+    return 1.0;
+  }
+};
+
+const Registrar<VoidFractionModel, Trilinear> registerTrilinear(
+    "trilinear", "hat-function weights to the 8 nearest cell centres; continuous in time; box lattice only");
+
+}  // namespace
+}  // namespace soilcfd
