@@ -64,7 +64,7 @@ TEST_P(VoidFraction, ConservesVolumeOnTetMesh) {
   EXPECT_NEAR(mapped, expected, 1e-12 * expected);
 }
 
-INSTANTIATE_TEST_SUITE_P(Models, VoidFraction, ::testing::Values("centre", "divided", "trilinear"));
+INSTANTIATE_TEST_SUITE_P(Models, VoidFraction, ::testing::Values("centre", "divided", "trilinear", "overlap", "hat"));
 
 TEST(Trilinear, PorosityFollowsACompressingChainContinuously) {
   // A chain of spheres of spacing s along z in a column of cells of height h = 5 s: each
@@ -93,6 +93,22 @@ TEST(Trilinear, PorosityFollowsACompressingChainContinuously) {
   // Strain 1e-3: cells well inside the chain gain 5e-3 particle volumes, smoothly.
   const auto a = cellLoad(0.0, 0.5), b = cellLoad(1e-3, 0.5);
   EXPECT_NEAR(b[3] - a[3], 5.0 * 1e-3 / (1 - 1e-3), 2e-4);
+}
+
+TEST(Overlap, IsTheExactSphereSlabVolumeInAColumn) {
+  // A sphere of radius 0.5 centred 0.2 below a face of a one-cell-wide column: the part
+  // above the face is a spherical cap of height 0.3, V = pi h^2 (3r - h)/3.
+  test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 1, 1, 4};
+  const PolyMesh mesh = test::hexMesh(s);
+  auto loc = makeLocator(mesh, "auto", "t");
+  auto vf = VoidFractionRegistry::instance().create("overlap", "t");
+  std::vector<CellShare> out;
+  const Vec3 x{0.5, 0.5, 1.8};
+  vf->distribute(x, 0.5, loc->locate(x, -1), *loc, out);
+  ASSERT_EQ(out.size(), 2u);
+  const double cap = M_PI * 0.09 * (1.5 - 0.3) / 3.0, sphere = M_PI / 6.0;
+  EXPECT_NEAR(out[1].share, cap / sphere, 1e-14);
+  EXPECT_NEAR(out[0].share + out[1].share, 1.0, 1e-14);
 }
 
 TEST(Trilinear, RefusesGeneralMeshes) {

@@ -18,3 +18,10 @@ set_tests_properties(settling_smoke_serial settling_smoke_model_A settling_smoke
                      PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1")
 set_tests_properties(settling_smoke_serial settling_smoke_model_A settling_smoke_parallel
                      settling_general_locate bad_input PROPERTIES LABELS integration TIMEOUT 600)
+
+# 1D consolidation against Terzaghi with c_v measured on the packing (targets of issue 3:
+# T50, T90 within 10 %, settlement within 5 %, |u/u0 - Terzaghi| <= 0.05 for T_v >= 0.1)
+add_test(NAME consolidation_smoke
+         COMMAND ${CMAKE_SOURCE_DIR}/cases/consolidation/Allrun --smoke --check --out ${OUT}/consolidation)
+set_tests_properties(consolidation_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
+                     LABELS integration TIMEOUT 600)

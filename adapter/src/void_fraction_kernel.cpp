@@ -1,0 +1,93 @@
+// Product-kernel methods on box lattices: the particle's volume is split among cells by a
+// one-dimensional volume distribution along each axis, multiplied:
+//   share(i, j, k) = Fx(i) Fy(j) Fz(k),  F(cell) = G(s_hi) - G(s_lo),  s = coordinate - centre,
+// where G is the kernel's cumulative distribution (0 below its support, 1 above). The
+// volume is kept exactly (each F sums to 1; parts beyond the mesh go to the boundary cell)
+// and the shares move continuously with the particle, so dn/dt follows a compacting
+// skeleton (consolidation). Two kernels:
+//   overlap: G = (2 + 3t - t^3)/4, t = s/r: the sphere's own slab volumes. Exact in a
+//            one-cell-wide column, sharp at a packing's top, but it keeps the sphere's
+//            structure: a face through a sphere's centre sees 1.5x the mean solid area, one
+//            through a contact sees none, so dn/dt of a cell depends on where its faces cut
+//            the spheres.
+//   hat:     a tent of half-width w = d (one diameter): G = (1 + s/w)^2/2 below the centre,
+//            1 - (1 - s/w)^2/2 above. Copies of it spaced d apart add up to a constant, so
+//            a chain or a packing is represented without sub-particle ripple; the surface
+//            of a packing is smeared over one diameter.
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "soilcfd/void_fraction.hpp"
+
+namespace soilcfd {
+namespace {
+
+struct Kernel {
+  double (*cumulative)(double s, double radius);
+  double supportInRadii;  // half-width of the support in particle radii
+};
+
+double sphereSlab(double s, double r) {
+  const double t = std::clamp(s / r, -1.0, 1.0);
+  return 0.25 * (2.0 + 3.0 * t - t * t * t);
+}
+
+double tent(double s, double r) {
+  const double u = std::clamp(s / (2.0 * r), -1.0, 1.0);
+  return u < 0 ? 0.5 * (1 + u) * (1 + u) : 1 - 0.5 * (1 - u) * (1 - u);
+}
+
+constexpr int kMaxCellsPerAxis = 64;
+
+// Fractions along one axis: cells first.. first+count-1.
+int axisFractions(const Kernel& k, double c, double r, double o, double h, int n, int& first,
+                  std::array<double, kMaxCellsPerAxis>& f) {
+  const double w = k.supportInRadii * r;
+  int lo = std::clamp(static_cast<int>(std::floor((c - w - o) / h)), 0, n - 1);
+  int hi = std::clamp(static_cast<int>(std::floor((c + w - o) / h)), 0, n - 1);
+  hi = std::min(hi, lo + kMaxCellsPerAxis - 1);
+  first = lo;
+  for (int i = lo; i <= hi; ++i) {
+    const double a = (i == lo) ? 0.0 : k.cumulative(o + i * h - c, r);        // below the mesh: into lo
+    const double b = (i == hi) ? 1.0 : k.cumulative(o + (i + 1) * h - c, r);  // above: into hi
+    f[i - lo] = b - a;
+  }
+  return hi - lo + 1;
+}
+
+template <const Kernel& K>
+class ProductKernel final : public VoidFractionModel {
+ public:
+  bool needsLattice() const override { return true; }
+
+  double distribute(Vec3 centre, double radius, int centreCell, const CellLocator& locator,
+                    std::vector<CellShare>& out) const override {
+    const StructuredGridLocator* grid = locator.lattice();
+    if (centreCell < 0 || !grid) return 0.0;
+    const double c[3] = {centre.x, centre.y, centre.z};
+    const double o[3] = {grid->origin().x, grid->origin().y, grid->origin().z};
+    const double h[3] = {grid->spacing().x, grid->spacing().y, grid->spacing().z};
+    std::array<std::array<double, kMaxCellsPerAxis>, 3> f;
+    int first[3], count[3];
+    for (int a = 0; a < 3; ++a) count[a] = axisFractions(K, c[a], radius, o[a], h[a], grid->n(a), first[a], f[a]);
+    for (int k = 0; k < count[2]; ++k)
+      for (int j = 0; j < count[1]; ++j)
+        for (int i = 0; i < count[0]; ++i) {
+          const double share = f[0][i] * f[1][j] * f[2][k];
+          if (share > 0.0) out.push_back({grid->cellAt(first[0] + i, first[1] + j, first[2] + k), share});
+        }
+    return 1.0;
+  }
+};
+
+constexpr Kernel kOverlap{&sphereSlab, 1.0};
+constexpr Kernel kHat{&tent, 2.0};
+
+const Registrar<VoidFractionModel, ProductKernel<kOverlap>> registerOverlap(
+    "overlap", "the sphere's exact slab volumes along each axis, multiplied; continuous; box lattice only");
+const Registrar<VoidFractionModel, ProductKernel<kHat>> registerHat(
+    "hat", "tent kernel of half-width one diameter along each axis; continuous, no sub-particle ripple; box lattice only");
+
+}  // namespace
+}  // namespace soilcfd
