@@ -1,7 +1,9 @@
 #!/usr/bin/python3
 """1D consolidation against Terzaghi, with c_v measured on the model's own packing.
 
-    compare.py --settled DUMP DATA STEP    settled frame of DUMP at STEP -> LIGGGHTS data file
+    compare.py --settled DUMP DATA STEP [--box L Z]   frame of DUMP at STEP -> LIGGGHTS data
+                                           file (box L x L x Z with wall type 2; default:
+                                           the one-sphere-wide column)
     compare.py RESULTS_DIR [--check]       comparison, summary.json, CSV files and plots
 
 Terzaghi (one-way drainage, drained top, depth z from the top, drainage length H):
@@ -59,13 +61,17 @@ def read_dump_frame(path, step):
     sys.exit(f"ERROR: {path} has no frame at step {step}")
 
 
-def write_settled(dump, data, step):
+def write_settled(dump, data, step, box=None):
     rows = read_dump_frame(dump, step)
     r = rows[0]["radius"]
     ztop = max(p["z"] for p in rows)
+    if box:   # 3D column: tube L x L, walls of type 2
+        L, Z, types = box[0], box[1], 2
+    else:     # single file of spheres: tube one sphere wide
+        L, Z, types = 2 * r, 1.3 * len(rows) * 2 * r, 1
     with open(data, "w") as f:
-        f.write(f"Settled column, step {step} of {dump}\n\n{len(rows)} atoms\n1 atom types\n\n")
-        f.write(f"0 {2*r!r} xlo xhi\n0 {2*r!r} ylo yhi\n0 {1.3*len(rows)*2*r!r} zlo zhi\n\nAtoms\n\n")
+        f.write(f"Settled column, step {step} of {dump}\n\n{len(rows)} atoms\n{types} atom types\n\n")
+        f.write(f"0 {L!r} xlo xhi\n0 {L!r} ylo yhi\n0 {Z!r} zlo zhi\n\nAtoms\n\n")
         for p in rows:
             rho = p["mass"] / (4 / 3 * math.pi * p["radius"] ** 3)
             f.write(f"{int(p['id'])} 1 {2*p['radius']!r} {rho!r} {p['x']!r} {p['y']!r} {p['z']!r}\n")
@@ -83,20 +89,28 @@ def read_columns(path, skip_hash=True):
 
 def main():
     if len(sys.argv) > 1 and sys.argv[1] == "--settled":
-        write_settled(sys.argv[2], sys.argv[3], int(sys.argv[4]))
+        box = tuple(map(float, sys.argv[6:8])) if len(sys.argv) > 7 and sys.argv[5] == "--box" else None
+        write_settled(sys.argv[2], sys.argv[3], int(sys.argv[4]), box)
         return
     ap = argparse.ArgumentParser()
     ap.add_argument("results")
-    ap.add_argument("--check", action="store_true")
+    ap.add_argument("--check", nargs="?", const="T50,T90,settlement,profile", default=None,
+                    help="comma list of targets to assert: T50, T90, settlement, profile")
     args = ap.parse_args()
     res = args.results
     p = json.load(open(os.path.join(res, "parameters.json")))
     rho, mu = p["rho_f"], p["rho_f"] * p["nu"]
     A, p0, t_load = p["A"], p["p0"], p["t_load"]
 
-    # Drainage length: from the impermeable base to the top of the settled column.
-    settled = read_dump_frame(os.path.join(res, "column.dump"), round(t_load / p["dt_dem"]))
-    H = max(q["z"] for q in settled) + settled[0]["radius"]
+    top = [tuple(map(float, l.split(",")[:2])) for l in open(os.path.join(res, "top.csv")).readlines()[1:]]
+    z_at_load = [z for t, z in top if t <= t_load + 1e-12][-1]
+    # Drainage length: from the impermeable base to the top of the packing at t_load (the
+    # top sphere's top, or the loading plate).
+    if p.get("top") == "plate":
+        H = z_at_load
+    else:
+        settled = read_dump_frame(os.path.join(res, "column.dump"), round(t_load / p["dt_dem"]))
+        H = max(q["z"] for q in settled) + settled[0]["radius"]
 
     # Permeability: steady seepage through the frozen packing.
     flux = read_columns(os.path.join(res, "run/permeability/CFD/postProcessing/topFlux/0/surfaceFieldValue.dat"))
@@ -106,8 +120,12 @@ def main():
     # Oedometric modulus: drained increment dp at the surcharge's stress level.
     st = open(os.path.join(res, "stiffness.csv")).read().split(",")
     p0s, dps, z0, z1, z2 = map(float, st)
-    E_oed = dps / ((z1 - z2) / H)
-    E_secant = p0s / ((z0 - z1) / H)
+    E_tangent = dps / ((z1 - z2) / H)
+    E_secant = p0s / ((z0 - z1) / H) if z0 != z1 else None
+    # Terzaghi takes m_v constant over the load step: the secant over the surcharge is the
+    # modulus of that step (equal to the tangent for linear springs, stiffer or softer for
+    # a real packing, whose contacts multiply with stress).
+    E_oed = E_secant if E_secant else E_tangent
     m_v = 1 / E_oed
     c_v = kappa * E_oed / mu
     Tv_of = lambda t: c_v * (t - t_load) / H ** 2
@@ -116,8 +134,14 @@ def main():
     # surcharge: the value just before loading (residual of the self-weight stage) is
     # subtracted, since the problem is linear.
     probe_file = os.path.join(res, "run/consolidation/CFD/postProcessing/porePressure/0/p")
-    zs = [float(l.split("(")[1].split(")")[0].split()[2]) for l in open(probe_file) if l.startswith("# Probe")]
-    rows = read_columns(probe_file)
+    zprobe = [float(l.split("(")[1].split(")")[0].split()[2]) for l in open(probe_file) if l.startswith("# Probe")]
+    zs = sorted(set(zprobe))   # several probes per height (3D): their mean
+    group = [[i for i, z in enumerate(zprobe) if z == zz] for zz in zs]
+    rows = []
+    for r in read_columns(probe_file):
+        if rows and r[0] == rows[-1][0]:
+            continue   # the probes write the last step twice
+        rows.append([r[0]] + [sum(r[1 + i] for i in g) / len(g) for g in group])
     before = [r for r in rows if r[0] <= t_load + 1e-12][-1]
     residual = max(abs(rho * x) for x in before[1:])
     series = [(r[0], [rho * (x - b) for x, b in zip(r[1:], before[1:])]) for r in rows if r[0] > t_load + 1e-12]
@@ -145,8 +169,6 @@ def main():
     T50s, T90s = crossing(ts, Usim, 0.5), crossing(ts, Usim, 0.9)
     T50a, T90a = crossing(ts, Uana, 0.5), crossing(ts, Uana, 0.9)
 
-    top = [tuple(map(float, l.split(","))) for l in open(os.path.join(res, "top.csv")).readlines()[1:]]
-    z_at_load = [z for t, z in top if t <= t_load + 1e-12][-1]
     sett = [(t, z_at_load - z) for t, z in top if t > t_load]
     s_end = sett[-1][1]
     s_final_ana = m_v * p0 * H
@@ -171,7 +193,7 @@ def main():
     summary.update({
         "H": H, "kappa": kappa, "k_hydraulic": kappa * rho * p["g"] / mu,
         "seepage_q": q, "seepage_steady_change": (q - q_prev) / q,
-        "E_oed": E_oed, "E_oed_secant_0_to_p0": E_secant, "m_v": m_v, "c_v": c_v,
+        "E_oed": E_oed, "E_oed_secant_over_p0": E_secant, "E_oed_tangent_at_p0": E_tangent, "m_v": m_v, "c_v": c_v,
         "u0": p0, "u0_simulated_peak": u0_sim, "residual_excess_before_load": residual,
         "T50_simulated": T50s, "T50_analytical": T50a, "T50_rel_error": rel(T50s, T50a),
         "T90_simulated": T90s, "T90_analytical": T90a, "T90_rel_error": rel(T90s, T90a),
@@ -184,7 +206,7 @@ def main():
     json.dump(summary, open(os.path.join(res, "summary.json"), "w"), indent=2)
 
     print(f"consolidation: H = {H:.5e} m, kappa = {kappa:.4e} m^2, E_oed = {E_oed:.4e} Pa "
-          f"(secant {E_secant:.4e}), c_v = {c_v:.4e} m^2/s")
+          f"(tangent at p0 {E_tangent:.4e}), c_v = {c_v:.4e} m^2/s")
     fmt = lambda x, spec: "n/a" if x is None else format(x, spec)
     pct = lambda a, b: "n/a" if rel(a, b) is None else f"{100 * rel(a, b):+.1f} %"
     print(f"consolidation: T50 simulated {fmt(T50s, '.4f')}, Terzaghi {fmt(T50a, '.4f')} ({pct(T50s, T50a)}); "
@@ -211,7 +233,7 @@ def main():
         ax.set_xlim(1e-3, max(ts))
         ax.set_xlabel("T_v = c_v t / H^2")
         ax.set_ylabel("excess pore pressure u / u0")
-        ax.set_title(f"1D consolidation, {p['N']} spheres: CFD-DEM (points) vs Terzaghi (lines)", fontsize=9)
+        ax.set_title(f"{p['case']}, {p['N']} spheres: CFD-DEM (points) vs Terzaghi (lines)", fontsize=9)
         ax.legend(fontsize=8, title="depth from the drained top", title_fontsize=8)
         ax.grid(alpha=0.3)
         fig.tight_layout()
@@ -234,12 +256,13 @@ def main():
         print("consolidation: matplotlib missing, no plots")
 
     if args.check:
+        wanted = set(args.check.split(","))
         fails = []
         for name, e, tol in (("T50", rel(T50s, T50a), 0.10), ("T90", rel(T90s, T90a), 0.10),
-                             ("final settlement", err_settle, 0.05)):
-            if e is None or abs(e) > tol:
+                             ("settlement", err_settle, 0.05)):
+            if name in wanted and (e is None or abs(e) > tol):
                 fails.append(f"{name} error {e} beyond {tol}")
-        if dev_late > 0.05:
+        if "profile" in wanted and dev_late > 0.05:
             fails.append(f"max |u/u0 - Terzaghi| = {dev_late:.3f} > 0.05 for T_v >= 0.1")
         if fails:
             sys.exit("FAIL: " + "; ".join(fails))
