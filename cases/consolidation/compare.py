@@ -130,9 +130,7 @@ def main():
     c_v = kappa * E_oed / mu
     Tv_of = lambda t: c_v * (t - t_load) / H ** 2
 
-    # Pore pressure at the cell centres of the packing (probes), excess due to the
-    # surcharge: the value just before loading (residual of the self-weight stage) is
-    # subtracted, since the problem is linear.
+    # Pore pressure at the cell centres of the packing (probes), excess due to the surcharge.
     probe_file = os.path.join(res, "run/consolidation/CFD/postProcessing/porePressure/0/p")
     zprobe = [float(l.split("(")[1].split(")")[0].split()[2]) for l in open(probe_file) if l.startswith("# Probe")]
     zs = sorted(set(zprobe))   # several probes per height (3D): their mean
@@ -142,9 +140,14 @@ def main():
         if rows and r[0] == rows[-1][0]:
             continue   # the probes write the last step twice
         rows.append([r[0]] + [sum(r[1 + i] for i in g) / len(g) for g in group])
+    # What is left of the excess pressure of the settling (or seating) stage at t_load keeps
+    # dissipating after it; the problem being linear, it is subtracted with the decay of
+    # Terzaghi's first mode, which is all that is left of it by then.
     before = [r for r in rows if r[0] <= t_load + 1e-12][-1]
     residual = max(abs(rho * x) for x in before[1:])
-    series = [(r[0], [rho * (x - b) for x, b in zip(r[1:], before[1:])]) for r in rows if r[0] > t_load + 1e-12]
+    decay = lambda t: math.exp(-(math.pi / 2) ** 2 * c_v * (t - t_load) / H ** 2)
+    series = [(r[0], [rho * (x - b * decay(r[0])) for x, b in zip(r[1:], before[1:])])
+              for r in rows if r[0] > t_load + 1e-12]
     inside = [k for k, z in enumerate(zs) if z < H]
 
     dev_late, dev_early = 0.0, 0.0

@@ -27,7 +27,7 @@ set_tests_properties(consolidation_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BU
                      LABELS integration TIMEOUT 600)
 
 # 3D column of ~3000 polydisperse spheres with a servo-controlled permeable plate:
-# T50 and T90 within 10 % of Terzaghi with c_v measured on the packing.
+# T50, T90 within 10 % and settlement within 5 % of Terzaghi, c_v measured on the packing.
 add_test(NAME consolidation3d_smoke
          COMMAND ${CMAKE_SOURCE_DIR}/cases/consolidation3d/Allrun --smoke --check --out ${OUT}/consolidation3d)
 set_tests_properties(consolidation3d_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
