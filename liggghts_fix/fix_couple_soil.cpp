@@ -45,7 +45,7 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), model_(soilcfd::Formulation::B), drag_name("difelice"),
   buoyancy_(true), implicit_(true), rho_fluid(0.0), mu_fluid(0.0),
-  fluid(NULL), dragsum(NULL), nsteps(0)
+  fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
@@ -87,6 +87,11 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
     fail("needs per-particle radius and mass: use 'atom_style sphere' or 'granular'");
 
   // Per-atom fluid state and drag sums travel with their atoms (sorting, migration).
+  // The fluid force of the last step is this fix's per-atom output: f_ID[1], f_ID[2],
+  // f_ID[3] in dumps and variables.
+  peratom_flag = 1;
+  size_peratom_cols = 3;
+  peratom_freq = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
   create_attribute = 1;
@@ -98,6 +103,7 @@ FixCoupleSoil::~FixCoupleSoil()
   atom->delete_callback(id, 0);
   memory->destroy(fluid);
   memory->destroy(dragsum);
+  memory->destroy(fluidforce);
 }
 
 int FixCoupleSoil::setmask()
@@ -192,6 +198,8 @@ void FixCoupleSoil::apply(bool accumulate)
   for (int i = 0; i < nlocal; i++) {
     check_in_box(i);
     const double *s = fluid[i];
+    double *ff = fluidforce[i];
+    ff[0] = ff[1] = ff[2] = 0.0;
     if (s[FluidRecord::Cell] == 0.0) continue;  // not in the fluid: no force, no cost
 
     const double n = s[FluidRecord::Porosity];
@@ -209,12 +217,16 @@ void FixCoupleSoil::apply(bool accumulate)
     f[i][0] += fd[0];
     f[i][1] += fd[1];
     f[i][2] += fd[2];
+    ff[0] = fd[0];
+    ff[1] = fd[1];
+    ff[2] = fd[2];
     if (buoyancy_) {
       const double vol = soilcfd::sphereVolume(d);
       for (int k = 0; k < 3; k++) {
         double fb = -rho_fluid * vol * gravity[k];
         if (model_ == soilcfd::Formulation::A) fb -= vol * s[FluidRecord::GradPx + k];
         f[i][k] += fb;
+        ff[k] += fb;
       }
     }
     if (accumulate) {
@@ -235,18 +247,22 @@ void FixCoupleSoil::grow_arrays(int nmax)
 {
   memory->grow(fluid, nmax, FluidRecord::size, "couple/soil:fluid");
   memory->grow(dragsum, nmax, DragRecord::size, "couple/soil:dragsum");
+  memory->grow(fluidforce, nmax, 3, "couple/soil:fluidforce");
+  array_atom = fluidforce;
 }
 
 void FixCoupleSoil::copy_arrays(int i, int j, int)
 {
   memcpy(fluid[j], fluid[i], sizeof(double) * FluidRecord::size);
   memcpy(dragsum[j], dragsum[i], sizeof(double) * DragRecord::size);
+  memcpy(fluidforce[j], fluidforce[i], sizeof(double) * 3);
 }
 
 void FixCoupleSoil::set_arrays(int i)
 {
   memset(fluid[i], 0, sizeof(double) * FluidRecord::size);
   memset(dragsum[i], 0, sizeof(double) * DragRecord::size);
+  memset(fluidforce[i], 0, sizeof(double) * 3);
 }
 
 int FixCoupleSoil::pack_exchange(int i, double *buf)
@@ -265,5 +281,5 @@ int FixCoupleSoil::unpack_exchange(int nlocal, double *buf)
 
 double FixCoupleSoil::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * (FluidRecord::size + DragRecord::size) * sizeof(double);
+  return static_cast<double>(atom->nmax) * (FluidRecord::size + DragRecord::size + 3) * sizeof(double);
 }

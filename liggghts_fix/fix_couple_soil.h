@@ -71,6 +71,7 @@ class FixCoupleSoil : public Fix {
   double gravity[3];
   double **fluid;                     // per atom: soilcfd::FluidRecord
   double **dragsum;                   // per atom: soilcfd::DragRecord, summed over steps
+  double **fluidforce;                // per atom: drag + buoyancy of the last step (f_ID[1..3])
   int nsteps;
 };
 

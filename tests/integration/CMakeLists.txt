@@ -32,3 +32,10 @@ add_test(NAME consolidation3d_smoke
          COMMAND ${CMAKE_SOURCE_DIR}/cases/consolidation3d/Allrun --smoke --check --out ${OUT}/consolidation3d)
 set_tests_properties(consolidation3d_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
                      LABELS integration TIMEOUT 900)
+
+# Sandpile, four variants at smoke size: no grain lost, hopper emptied, and the base carries
+# the pile's weight less the fluid's force on it (momentum balance of a pile at rest) to 2 %.
+add_test(NAME sandpile_smoke
+         COMMAND ${CMAKE_SOURCE_DIR}/cases/sandpile/Allrun --smoke --check --out ${OUT}/sandpile)
+set_tests_properties(sandpile_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
+                     LABELS integration TIMEOUT 900)

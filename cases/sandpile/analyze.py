@@ -1,0 +1,176 @@
+#!/usr/bin/python3
+"""Sandpile measurements from the LIGGGHTS dumps of one variant.
+
+    analyze.py RESULTS_DIR VARIANT [--check]
+
+Base stress: the vertical contact forces that grains exert on the glued base grains,
+binned by distance r = |x| from the hopper axis (both sides folded), divided by the strip
+area 2 dr t_slot, averaged over the last `--samples` dumps (the settled window). Dip
+ratio = sigma(centre bin) / max sigma. Pile height = top grain above the base; angle of
+repose = slope of the free surface between 20 % and 80 % of the pile's half-width.
+Checks: integral of sigma over the base = weight of the grains less the fluid's force on
+them (buoyancy and any drag of water still moving), within 2 % (the pile is at rest, so
+this is its momentum balance); no grain lost. The buoyant weight alone is reported too.
+Writes RESULTS_DIR/VARIANT/{profile.csv, summary.json, force_chains.png}.
+"""
+import argparse
+import glob
+import json
+import math
+import os
+import re
+import sys
+
+
+def step_of(path):
+    return int(re.findall(r"\.(\d+)\.", os.path.basename(path))[-1])
+
+
+def read_grains(path):
+    lines = open(path).read().split("\n")
+    n = int(lines[3])
+    cols = lines[8].split()[2:]
+    return [dict(zip(cols, map(float, l.split()))) for l in lines[9:9 + n]]
+
+
+def read_contacts(path):
+    rows = []
+    lines = open(path).read().split("\n")
+    n = int(lines[3])
+    for l in lines[9:9 + n]:
+        v = l.split()
+        if len(v) >= 11:
+            rows.append(list(map(float, v)))
+    # as dumped: x1 y1 z1 x2 y2 z2 id1 id2 fx fy fz -> id1 id2 x1 y1 z1 x2 y2 z2 fx fy fz
+    return [[r[6], r[7]] + r[0:6] + r[8:11] for r in rows]
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("results")
+    ap.add_argument("variant")
+    ap.add_argument("--samples", type=int, default=3)
+    ap.add_argument("--check", action="store_true")
+    a = ap.parse_args()
+    vdir = os.path.join(a.results, a.variant)
+    p = json.load(open(os.path.join(vdir, "parameters.json")))
+    g, t_slot = 9.81, p["t_slot"]
+
+    grain_files = sorted(glob.glob(os.path.join(vdir, "grains.*.dump")), key=step_of)
+    contact_files = sorted(glob.glob(os.path.join(vdir, "contacts.*.local")), key=step_of)
+    if not grain_files or not contact_files:
+        sys.exit(f"ERROR: {vdir}: no grains.*.dump or contacts.*.local written")
+    window = contact_files[-a.samples:]
+
+    grains = read_grains(grain_files[-1])
+    base_ids = {int(q["id"]) for q in grains if int(q["type"]) == 2}
+    pile = [q for q in grains if int(q["type"]) == 1]
+    z_base = max(q["z"] + q["radius"] for q in grains if int(q["type"]) == 2)
+    lost = p["N"] - len(pile)
+    rho_f = p["rho_f"] if p["wet"] else 0.0
+    weight = sum((q["mass"] - rho_f * 4 / 3 * math.pi * q["radius"] ** 3) * g for q in pile)
+    gravity = sum(q["mass"] * g for q in pile)
+    # fluid force on the pile (f_cfd[3] of the wet runs), over the same window
+    fluid_z = 0.0
+    if p["wet"]:
+        for f in grain_files[-a.samples:]:
+            fluid_z += sum(q["f_cfd[3]"] for q in read_grains(f) if int(q["type"]) == 1) / a.samples
+    supported = gravity - fluid_z if p["wet"] else gravity
+    in_hopper = sum(1 for q in pile if q["z"] > p["z_out"])
+
+    dr = 2 * p["d1"]
+    nbins = int(p["X"] / dr)
+    sigma = [0.0] * nbins
+    total = 0.0
+    for f in window:
+        for c in read_contacts(f):
+            i1, i2 = int(c[0]), int(c[1])
+            if (i1 in base_ids) == (i2 in base_ids):
+                continue
+            xb = c[2] if i1 in base_ids else c[5]
+            fz = abs(c[10])
+            total += fz / len(window)
+            k = min(int(abs(xb) / dr), nbins - 1)
+            sigma[k] += fz / (2 * dr * t_slot) / len(window)
+    r = [(k + 0.5) * dr for k in range(nbins)]
+
+    # free surface: highest grain top in columns of width dr; pile extent where above 1 d
+    cols = [max([q["z"] + q["radius"] - z_base for q in pile if k * dr <= abs(q["x"]) < (k + 1) * dr] or [0.0])
+            for k in range(nbins)]
+    height = max(cols)
+    extent = max((r[k] for k in range(nbins) if cols[k] > p["d2"]), default=0.0)
+    fit = [(r[k], cols[k]) for k in range(nbins) if 0.2 * extent <= r[k] <= 0.8 * extent]
+    if len(fit) >= 2:
+        mx = sum(x for x, _ in fit) / len(fit)
+        my = sum(y for _, y in fit) / len(fit)
+        slope = sum((x - mx) * (y - my) for x, y in fit) / sum((x - mx) ** 2 for x, _ in fit)
+        repose = math.degrees(math.atan(-slope))
+    else:
+        repose = float("nan")
+    smax = max(sigma)
+    dip = sigma[0] / smax if smax > 0 else float("nan")
+    r_peak = r[sigma.index(smax)]
+
+    with open(os.path.join(vdir, "profile.csv"), "w") as f:
+        f.write("variant,r,sigma_zz\n")
+        for rk, sk in zip(r, sigma):
+            f.write(f"{a.variant},{rk:.6g},{sk:.6g}\n")
+    summary = dict(p)
+    summary.update({
+        "variant": a.variant, "grains": len(pile), "grains_lost": lost,
+        "grains_left_in_hopper": in_hopper,
+        "pile_height": height, "pile_half_width": extent, "angle_of_repose_deg": repose,
+        "sigma_centre": sigma[0], "sigma_max": smax, "r_of_sigma_max": r_peak, "dip_ratio": dip,
+        "base_force_total": total, "grain_weight" + ("_buoyant" if p["wet"] else ""): weight,
+        "base_force_over_weight": total / weight,
+        "fluid_force_on_pile_z": fluid_z, "weight_less_fluid_force": supported,
+        "base_force_over_weight_less_fluid_force": total / supported,
+        "samples_averaged": len(window), "sample_steps": [step_of(f) for f in window],
+    })
+    json.dump(summary, open(os.path.join(vdir, "summary.json"), "w"), indent=2)
+    print(f"sandpile {a.variant}: {len(pile)} grains ({lost} lost, {in_hopper} left in the hopper), "
+          f"height {1e3*height:.1f} mm, angle of repose {repose:.1f} deg, dip ratio {dip:.3f} "
+          f"(sigma centre {sigma[0]:.1f} Pa, max {smax:.1f} Pa at r = {1e3*r_peak:.0f} mm), "
+          f"base force / {'buoyant ' if p['wet'] else ''}weight = {total/weight:.4f}"
+          + (f", / (weight - fluid force) = {total/supported:.4f}" if p["wet"] else ""))
+
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        from matplotlib.collections import LineCollection
+        cs = [c for c in read_contacts(contact_files[-1])
+              if int(c[0]) not in base_ids and int(c[1]) not in base_ids]
+        mags = [math.sqrt(c[8] ** 2 + c[9] ** 2 + c[10] ** 2) for c in cs]
+        fmax = max(mags) if mags else 1.0
+        segs = [((c[2] * 1e3, c[4] * 1e3), (c[5] * 1e3, c[7] * 1e3)) for c in cs]
+        fig, ax = plt.subplots(figsize=(9, 3.6))
+        lc = LineCollection(segs, linewidths=[0.3 + 3.0 * m / fmax for m in mags],
+                            array=[m for m in mags], cmap="inferno_r")
+        ax.add_collection(lc)
+        ax.set_xlim(-extent * 1.1e3, extent * 1.1e3)
+        ax.set_ylim(0, height * 1.3e3)
+        ax.set_aspect("equal")
+        ax.set_xlabel("x [mm]")
+        ax.set_ylabel("z [mm]")
+        fig.colorbar(lc, ax=ax, label="contact force [N]", shrink=0.8)
+        ax.set_title(f"Force chains, {a.variant} (slot, seen through its thickness)", fontsize=9)
+        fig.tight_layout()
+        fig.savefig(os.path.join(vdir, "force_chains.png"), dpi=130)
+    except ImportError:
+        pass
+
+    if a.check:
+        fails = []
+        if lost:
+            fails.append(f"{lost} grains lost")
+        if abs(total / supported - 1) > 0.02:
+            fails.append(f"base force / (weight - fluid force) = {total/supported:.4f}, not within 2 %")
+        if in_hopper:
+            fails.append(f"{in_hopper} grains still in the hopper")
+        if fails:
+            sys.exit(f"FAIL {a.variant}: " + "; ".join(fails))
+
+
+if __name__ == "__main__":
+    main()

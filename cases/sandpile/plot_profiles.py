@@ -1,0 +1,42 @@
+#!/usr/bin/python3
+"""Combines the variants: results/profiles.csv, results/summary.json, results/base_stress.png
+(the base stress profiles together, like the seed paper's Fig. 2b).
+usage: plot_profiles.py RESULTS_DIR VARIANT..."""
+import csv
+import json
+import os
+import sys
+
+res, variants = sys.argv[1], sys.argv[2:]
+rows, summaries = [], {}
+for v in variants:
+    rows += list(csv.DictReader(open(os.path.join(res, v, "profile.csv"))))
+    summaries[v] = json.load(open(os.path.join(res, v, "summary.json")))
+with open(os.path.join(res, "profiles.csv"), "w") as f:
+    f.write("variant,r,sigma_zz\n")
+    for r in rows:
+        f.write(f"{r['variant']},{r['r']},{r['sigma_zz']}\n")
+json.dump(summaries, open(os.path.join(res, "summary.json"), "w"), indent=2)
+print("sandpile: variant        grains  height[mm]  repose[deg]  dip ratio  base/weight  wall[s]")
+for v, s in summaries.items():
+    print(f"sandpile: {v:<13} {s['grains']:>7}  {1e3*s['pile_height']:>9.1f}  {s['angle_of_repose_deg']:>11.1f}"
+          f"  {s['dip_ratio']:>9.3f}  {s['base_force_over_weight']:>11.4f}  {s.get('wall_seconds', 0):>7.1f}")
+try:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    styles = {"dry": "C0--", "dry-rolling": "C0-", "wet": "C3--", "wet-rolling": "C3-"}
+    for v in variants:
+        r = [x for x in rows if x["variant"] == v]
+        ax.plot([1e3 * float(x["r"]) for x in r], [float(x["sigma_zz"]) for x in r], styles.get(v, "-"),
+                marker="o", ms=3, label=f"{v} (dip {summaries[v]['dip_ratio']:.2f})")
+    ax.set_xlabel("distance from the pile axis r [mm]")
+    ax.set_ylabel("vertical stress on the base sigma_zz [Pa]")
+    ax.set_title("Base pressure under the sandpile: dry/wet, without/with rolling resistance", fontsize=9)
+    ax.legend(fontsize=8)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(os.path.join(res, "base_stress.png"), dpi=130)
+except ImportError:
+    pass
