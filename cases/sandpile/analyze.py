@@ -4,9 +4,10 @@
     analyze.py RESULTS_DIR VARIANT [--check]
 
 Base stress: the vertical contact forces that grains exert on the glued base grains,
-binned by distance r = |x| from the hopper axis (both sides folded), divided by the strip
-area 2 dr t_slot, averaged over the last `--samples` dumps (the settled window). Dip
-ratio = sigma(centre bin) / max sigma. Pile height = top grain above the base; angle of
+binned by distance r = |x| from the hopper axis (both sides folded) in strips of 2 d1,
+divided by the strip area 2 dr t_slot, averaged over the last `--samples` dumps (the
+settled window). Dip ratio = sigma at the centre (two innermost strips) / maximum of the
+profile smoothed over three strips. Pile height = top grain above the base; angle of
 repose = slope of the free surface between 20 % and 80 % of the pile's half-width.
 Checks: integral of sigma over the base = weight of the grains less the fluid's force on
 them (buoyancy and any drag of water still moving), within 2 % (the pile is at rest, so
@@ -107,9 +108,23 @@ def main():
         repose = math.degrees(math.atan(-slope))
     else:
         repose = float("nan")
-    smax = max(sigma)
-    dip = sigma[0] / smax if smax > 0 else float("nan")
-    r_peak = r[sigma.index(smax)]
+    # Centre: the mean of the two innermost strips (r < 4 d1); maximum: of the profile
+    # smoothed over three strips (one strip holds a few base grains only, so it is noisy).
+    smooth = [sum(sigma[max(0, k - 1):k + 2]) / len(sigma[max(0, k - 1):k + 2]) for k in range(nbins)]
+    s_centre = sum(sigma[:2]) / 2
+    smax = max(smooth)
+    dip = s_centre / smax if smax > 0 else float("nan")
+    r_peak = r[smooth.index(smax)]
+
+    # Homogeneity of the contact forces between grains (the force-chain view): coefficient
+    # of variation of the contact force magnitudes, over the window
+    mags = []
+    for f in window:
+        for c in read_contacts(f):
+            if int(c[0]) not in base_ids and int(c[1]) not in base_ids:
+                mags.append(math.sqrt(c[8] ** 2 + c[9] ** 2 + c[10] ** 2))
+    mean_f = sum(mags) / len(mags) if mags else 0.0
+    cov_f = math.sqrt(sum((m - mean_f) ** 2 for m in mags) / len(mags)) / mean_f if mean_f > 0 else float("nan")
 
     with open(os.path.join(vdir, "profile.csv"), "w") as f:
         f.write("variant,r,sigma_zz\n")
@@ -120,18 +135,19 @@ def main():
         "variant": a.variant, "grains": len(pile), "grains_lost": lost,
         "grains_left_in_hopper": in_hopper,
         "pile_height": height, "pile_half_width": extent, "angle_of_repose_deg": repose,
-        "sigma_centre": sigma[0], "sigma_max": smax, "r_of_sigma_max": r_peak, "dip_ratio": dip,
+        "sigma_centre": s_centre, "sigma_max_smoothed": smax, "r_of_sigma_max": r_peak, "dip_ratio": dip,
         "base_force_total": total, "grain_weight" + ("_buoyant" if p["wet"] else ""): weight,
         "base_force_over_weight": total / weight,
         "fluid_force_on_pile_z": fluid_z, "weight_less_fluid_force": supported,
         "base_force_over_weight_less_fluid_force": total / supported,
+        "contact_force_mean": mean_f, "contact_force_cov": cov_f,
         "samples_averaged": len(window), "sample_steps": [step_of(f) for f in window],
     })
     json.dump(summary, open(os.path.join(vdir, "summary.json"), "w"), indent=2)
     print(f"sandpile {a.variant}: {len(pile)} grains ({lost} lost, {in_hopper} left in the hopper), "
           f"height {1e3*height:.1f} mm, angle of repose {repose:.1f} deg, dip ratio {dip:.3f} "
-          f"(sigma centre {sigma[0]:.1f} Pa, max {smax:.1f} Pa at r = {1e3*r_peak:.0f} mm), "
-          f"base force / {'buoyant ' if p['wet'] else ''}weight = {total/weight:.4f}"
+          f"(sigma centre {s_centre:.1f} Pa, max {smax:.1f} Pa at r = {1e3*r_peak:.0f} mm), "
+          f"contact force CoV {cov_f:.3f}, base force / {'buoyant ' if p['wet'] else ''}weight = {total/weight:.4f}"
           + (f", / (weight - fluid force) = {total/supported:.4f}" if p["wet"] else ""))
 
     try:

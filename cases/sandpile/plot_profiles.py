@@ -17,10 +17,10 @@ with open(os.path.join(res, "profiles.csv"), "w") as f:
     for r in rows:
         f.write(f"{r['variant']},{r['r']},{r['sigma_zz']}\n")
 json.dump(summaries, open(os.path.join(res, "summary.json"), "w"), indent=2)
-print("sandpile: variant        grains  height[mm]  repose[deg]  dip ratio  base/weight  wall[s]")
+print("sandpile: variant        grains  height[mm]  repose[deg]  dip ratio  force CoV  base/weight  wall[s]")
 for v, s in summaries.items():
     print(f"sandpile: {v:<13} {s['grains']:>7}  {1e3*s['pile_height']:>9.1f}  {s['angle_of_repose_deg']:>11.1f}"
-          f"  {s['dip_ratio']:>9.3f}  {s['base_force_over_weight']:>11.4f}  {s.get('wall_seconds', 0):>7.1f}")
+          f"  {s['dip_ratio']:>9.3f}  {s['contact_force_cov']:>9.3f}  {s['base_force_over_weight']:>11.4f}  {s.get('wall_seconds', 0):>7.1f}")
 try:
     import matplotlib
     matplotlib.use("Agg")
