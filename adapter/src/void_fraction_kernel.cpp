@@ -41,8 +41,10 @@ double tent(double s, double r) {
 constexpr int kMaxCellsPerAxis = 64;
 
 // Fractions along one axis: cells first.. first+count-1.
-int axisFractions(const Kernel& k, double c, double r, double o, double h, int n, int& first,
-                  std::array<double, kMaxCellsPerAxis>& f) {
+int axisFractions(const Kernel& k, double c, double r, const StructuredGridLocator& grid, int axis,
+                  int& first, std::array<double, kMaxCellsPerAxis>& f) {
+  const double o = grid.origin(axis), h = grid.spacing(axis);
+  const int n = grid.n(axis);
   const double w = k.supportInRadii * r;
   int lo = std::clamp(static_cast<int>(std::floor((c - w - o) / h)), 0, n - 1);
   int hi = std::clamp(static_cast<int>(std::floor((c + w - o) / h)), 0, n - 1);
@@ -66,11 +68,9 @@ class ProductKernel final : public VoidFractionModel {
     const StructuredGridLocator* grid = locator.lattice();
     if (centreCell < 0 || !grid) return 0.0;
     const double c[3] = {centre.x, centre.y, centre.z};
-    const double o[3] = {grid->origin().x, grid->origin().y, grid->origin().z};
-    const double h[3] = {grid->spacing().x, grid->spacing().y, grid->spacing().z};
     std::array<std::array<double, kMaxCellsPerAxis>, 3> f;
     int first[3], count[3];
-    for (int a = 0; a < 3; ++a) count[a] = axisFractions(K, c[a], radius, o[a], h[a], grid->n(a), first[a], f[a]);
+    for (int a = 0; a < 3; ++a) count[a] = axisFractions(K, c[a], radius, *grid, a, first[a], f[a]);
     for (int k = 0; k < count[2]; ++k)
       for (int j = 0; j < count[1]; ++j)
         for (int i = 0; i < count[0]; ++i) {

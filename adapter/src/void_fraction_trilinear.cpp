@@ -23,12 +23,10 @@ class Trilinear final : public VoidFractionModel {
     const StructuredGridLocator* grid = locator.lattice();
     if (centreCell < 0 || !grid) return 0.0;
     const double x[3] = {centre.x, centre.y, centre.z};
-    const double o[3] = {grid->origin().x, grid->origin().y, grid->origin().z};
-    const double h[3] = {grid->spacing().x, grid->spacing().y, grid->spacing().z};
     int lo[3], hi[3];
     double w[3];
     for (int a = 0; a < 3; ++a) {
-      const double f = (x[a] - o[a]) / h[a] - 0.5;  // in cell-centre units
+      const double f = (x[a] - grid->origin(a)) / grid->spacing(a) - 0.5;  // in cell-centre units
       const int i = static_cast<int>(std::floor(f));
       w[a] = f - i;
       lo[a] = i < 0 ? 0 : (i >= grid->n(a) ? grid->n(a) - 1 : i);

@@ -78,7 +78,7 @@ def write_settled(dump, data, step, box=None):
     print(f"consolidation: settled packing at step {step}: {len(rows)} spheres, top at {ztop + r:.6e} m")
 
 
-def read_columns(path, skip_hash=True):
+def read_columns(path):
     out = []
     for line in open(path):
         if line.startswith("#") or not line.strip():

@@ -61,7 +61,7 @@ def main():
     contact_files = sorted(glob.glob(os.path.join(vdir, "contacts.*.local")), key=step_of)
     if not grain_files or not contact_files:
         sys.exit(f"ERROR: {vdir}: no grains.*.dump or contacts.*.local written")
-    window = contact_files[-a.samples:]
+    window = [read_contacts(f) for f in contact_files[-a.samples:]]   # read once, used thrice
 
     grains = read_grains(grain_files[-1])
     base_ids = {int(q["id"]) for q in grains if int(q["type"]) == 2}
@@ -83,8 +83,8 @@ def main():
     nbins = int(p["X"] / dr)
     sigma = [0.0] * nbins
     total = 0.0
-    for f in window:
-        for c in read_contacts(f):
+    for contacts in window:
+        for c in contacts:
             i1, i2 = int(c[0]), int(c[1])
             if (i1 in base_ids) == (i2 in base_ids):
                 continue
@@ -119,8 +119,8 @@ def main():
     # Homogeneity of the contact forces between grains (the force-chain view): coefficient
     # of variation of the contact force magnitudes, over the window
     mags = []
-    for f in window:
-        for c in read_contacts(f):
+    for contacts in window:
+        for c in contacts:
             if int(c[0]) not in base_ids and int(c[1]) not in base_ids:
                 mags.append(math.sqrt(c[8] ** 2 + c[9] ** 2 + c[10] ** 2))
     mean_f = sum(mags) / len(mags) if mags else 0.0
@@ -141,7 +141,7 @@ def main():
         "fluid_force_on_pile_z": fluid_z, "weight_less_fluid_force": supported,
         "base_force_over_weight_less_fluid_force": total / supported,
         "contact_force_mean": mean_f, "contact_force_cov": cov_f,
-        "samples_averaged": len(window), "sample_steps": [step_of(f) for f in window],
+        "samples_averaged": len(window), "sample_steps": [step_of(f) for f in contact_files[-a.samples:]],
     })
     json.dump(summary, open(os.path.join(vdir, "summary.json"), "w"), indent=2)
     print(f"sandpile {a.variant}: {len(pile)} grains ({lost} lost, {in_hopper} left in the hopper), "
@@ -155,7 +155,7 @@ def main():
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         from matplotlib.collections import LineCollection
-        cs = [c for c in read_contacts(contact_files[-1])
+        cs = [c for c in window[-1]
               if int(c[0]) not in base_ids and int(c[1]) not in base_ids]
         mags = [math.sqrt(c[8] ** 2 + c[9] ** 2 + c[10] ** 2) for c in cs]
         fmax = max(mags) if mags else 1.0

@@ -62,8 +62,9 @@ class StructuredGridLocator final : public CellLocator {
   const char* name() const override { return "structured"; }
   const StructuredGridLocator* lattice() const override { return this; }
 
-  Vec3 origin() const { return origin_; }
-  Vec3 spacing() const { return spacing_; }
+  // Per axis (0, 1, 2 = x, y, z): lower corner, cell size and cell count of the lattice.
+  double origin(int axis) const { return axis == 0 ? origin_.x : axis == 1 ? origin_.y : origin_.z; }
+  double spacing(int axis) const { return axis == 0 ? spacing_.x : axis == 1 ? spacing_.y : spacing_.z; }
   int n(int axis) const { return axis == 0 ? nx_ : axis == 1 ? ny_ : nz_; }
   int cellAt(int i, int j, int k) const { return cellOfLattice_[i + nx_ * (j + ny_ * k)]; }
 
