@@ -11,17 +11,50 @@ namespace soilcfd {
 
 StructuredGridLocator::StructuredGridLocator(Vec3 origin, Vec3 spacing, int nx, int ny, int nz,
                                              std::vector<int> cellOfLattice)
-    : origin_(origin), spacing_(spacing), nx_(nx), ny_(ny), nz_(nz),
-      cellOfLattice_(std::move(cellOfLattice)) {}
+    : origin_{origin.x, origin.y, origin.z}, spacing_{spacing.x, spacing.y, spacing.z},
+      n_{nx, ny, nz}, piece_{nx, ny, nz}, cellOfLattice_(std::move(cellOfLattice)) {}
+
+void StructuredGridLocator::embed(Vec3 globalOrigin, std::array<int, 3> globalCells,
+                                  std::array<int, 3> offset) {
+  origin_ = {globalOrigin.x, globalOrigin.y, globalOrigin.z};
+  n_ = globalCells;
+  offset_ = offset;
+}
+
+int StructuredGridLocator::cellAt(int i, int j, int k) const {
+  i -= offset_[0];
+  j -= offset_[1];
+  k -= offset_[2];
+  if (i < 0 || j < 0 || k < 0 || i >= piece_[0] || j >= piece_[1] || k >= piece_[2]) return -1;
+  return cellOfLattice_[i + piece_[0] * (j + piece_[1] * k)];
+}
+
+bool StructuredGridLocator::inLattice(Vec3 x) const {
+  const double c[3] = {x.x, x.y, x.z};
+  for (int a = 0; a < 3; ++a) {
+    const double f = (c[a] - origin_[a]) / spacing_[a];
+    if (!(f >= 0.0 && f < n_[a])) return false;  // also rejects NaN
+  }
+  return true;
+}
 
 int StructuredGridLocator::locate(Vec3 x, int /*hint*/) const {
-  const double fx = (x.x - origin_.x) / spacing_.x;
-  const double fy = (x.y - origin_.y) / spacing_.y;
-  const double fz = (x.z - origin_.z) / spacing_.z;
-  if (!(fx >= 0.0 && fy >= 0.0 && fz >= 0.0)) return -1;  // also rejects NaN
-  const int i = static_cast<int>(fx), j = static_cast<int>(fy), k = static_cast<int>(fz);
-  if (i >= nx_ || j >= ny_ || k >= nz_) return -1;
-  return cellOfLattice_[i + nx_ * (j + ny_ * k)];
+  if (!inLattice(x)) return -1;
+  return cellAt(static_cast<int>((x.x - origin_[0]) / spacing_[0]),
+                static_cast<int>((x.y - origin_[1]) / spacing_[1]),
+                static_cast<int>((x.z - origin_[2]) / spacing_[2]));
+}
+
+Box StructuredGridLocator::bounds() const {
+  Box b;
+  double lo[3], hi[3];
+  for (int a = 0; a < 3; ++a) {
+    lo[a] = origin_[a] + offset_[a] * spacing_[a];
+    hi[a] = origin_[a] + (offset_[a] + piece_[a]) * spacing_[a];
+  }
+  b.min = {lo[0], lo[1], lo[2]};
+  b.max = {hi[0], hi[1], hi[2]};
+  return b;
 }
 
 std::unique_ptr<StructuredGridLocator> StructuredGridLocator::detect(const PolyMesh& mesh) {
@@ -161,21 +194,6 @@ int PolyMeshLocator::locate(Vec3 x, int hint) const {
     cell = owner_[face] == cell ? neighbour_[face] : owner_[face];
   }
   return searchBins(x);
-}
-
-std::unique_ptr<CellLocator> makeLocator(const PolyMesh& mesh, const std::string& mode,
-                                         const std::string& where) {
-  if (mode != "auto" && mode != "structured" && mode != "general")
-    throw ConfigError(where + ": unknown value '" + mode +
-                      "'; allowed: auto (structured if the mesh is a uniform box lattice, else "
-                      "general), structured, general");
-  if (mode != "general") {
-    if (auto s = StructuredGridLocator::detect(mesh)) return s;
-    if (mode == "structured")
-      throw ConfigError(where + ": 'structured' needs a uniform box lattice of cells, and this "
-                        "mesh is not one; use auto or general");
-  }
-  return std::make_unique<PolyMeshLocator>(mesh);
 }
 
 }  // namespace soilcfd

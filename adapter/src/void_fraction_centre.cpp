@@ -13,6 +13,7 @@ class Centre final : public VoidFractionModel {
     out.push_back({centreCell, 1.0});
     return 1.0;
   }
+  double reach(double, const CellLocator&) const override { return 0.0; }
 };
 
 const Registrar<VoidFractionModel, Centre> registerCentre(

@@ -63,22 +63,31 @@ class ProductKernel final : public VoidFractionModel {
  public:
   bool needsLattice() const override { return true; }
 
-  double distribute(Vec3 centre, double radius, int centreCell, const CellLocator& locator,
+  double distribute(Vec3 centre, double radius, int, const CellLocator& locator,
                     std::vector<CellShare>& out) const override {
     const StructuredGridLocator* grid = locator.lattice();
-    if (centreCell < 0 || !grid) return 0.0;
+    // Every rank holding a piece of the support computes the whole particle's shares on the
+    // whole lattice and keeps its own cells', so the pieces add up to 1 across ranks.
+    if (!grid || !grid->inLattice(centre)) return 0.0;
     const double c[3] = {centre.x, centre.y, centre.z};
     std::array<std::array<double, kMaxCellsPerAxis>, 3> f;
     int first[3], count[3];
+    double given = 0.0;
     for (int a = 0; a < 3; ++a) count[a] = axisFractions(K, c[a], radius, *grid, a, first[a], f[a]);
     for (int k = 0; k < count[2]; ++k)
       for (int j = 0; j < count[1]; ++j)
         for (int i = 0; i < count[0]; ++i) {
           const double share = f[0][i] * f[1][j] * f[2][k];
-          if (share > 0.0) out.push_back({grid->cellAt(first[0] + i, first[1] + j, first[2] + k), share});
+          const int cell = grid->cellAt(first[0] + i, first[1] + j, first[2] + k);
+          if (share > 0.0 && cell >= 0) {
+            out.push_back({cell, share});
+            given += share;
+          }
         }
-    return 1.0;
+    return given;
   }
+
+  double reach(double radius, const CellLocator&) const override { return K.supportInRadii * radius; }
 };
 
 constexpr Kernel kOverlap{&sphereSlab, 1.0};

@@ -18,10 +18,11 @@ class Trilinear final : public VoidFractionModel {
  public:
   bool needsLattice() const override { return true; }
 
-  double distribute(Vec3 centre, double, int centreCell, const CellLocator& locator,
+  double distribute(Vec3 centre, double, int, const CellLocator& locator,
                     std::vector<CellShare>& out) const override {
     const StructuredGridLocator* grid = locator.lattice();
-    if (centreCell < 0 || !grid) return 0.0;
+    // On the whole lattice, keeping this rank's cells: pieces add up to 1 across ranks.
+    if (!grid || !grid->inLattice(centre)) return 0.0;
     const double x[3] = {centre.x, centre.y, centre.z};
     int lo[3], hi[3];
     double w[3];
@@ -33,17 +34,25 @@ class Trilinear final : public VoidFractionModel {
       hi[a] = i + 1 >= grid->n(a) ? grid->n(a) - 1 : (i + 1 < 0 ? 0 : i + 1);
     }
     const std::size_t first = out.size();
+    double given = 0.0;
     for (int c = 0; c < 8; ++c) {
       const int ii = (c & 1) ? hi[0] : lo[0], jj = (c & 2) ? hi[1] : lo[1], kk = (c & 4) ? hi[2] : lo[2];
       const double share = ((c & 1) ? w[0] : 1 - w[0]) * ((c & 2) ? w[1] : 1 - w[1]) * ((c & 4) ? w[2] : 1 - w[2]);
-      if (share <= 0.0) continue;
       const int cell = grid->cellAt(ii, jj, kk);
+      if (share <= 0.0 || cell < 0) continue;
+      given += share;
       bool merged = false;
       for (std::size_t k = first; k < out.size(); ++k)
         if (out[k].cell == cell) { out[k].share += share; merged = true; break; }
       if (!merged) out.push_back({cell, share});
     }
-    return 1.0;
+    return given;
+  }
+
+  // Shares go to cells whose centres are within one cell of the particle's centre.
+  double reach(double, const CellLocator& locator) const override {
+    const StructuredGridLocator* grid = locator.lattice();
+    return grid ? std::fmax(grid->spacing(0), std::fmax(grid->spacing(1), grid->spacing(2))) : 0.0;
   }
 };
 

@@ -59,7 +59,14 @@ void Foam::demCoupling::mapToCells
 {
     soilcfd::LocalParticles local = dem_->particles();
     cells_.reset(mesh_.nCells());
-    map_->mapParticles(local, cells_, timers_);
+    try
+    {
+        map_->mapParticles(local, cells_, timers_);
+    }
+    catch (const std::runtime_error& e)
+    {
+        fatal(std::string(e.what()) + " at t = " + mesh_.time().timeName());
+    }
     inFluid_ = label(map_->particlesInFluid());
 
     soilcfd::Timers::Scope t(timers_, soilcfd::Phase::Forces);
@@ -183,7 +190,8 @@ Foam::demCoupling::demCoupling
         (
             view,
             dict_.lookupOrDefault<word>("locate", "auto"),
-            "constant/couplingProperties: locate"
+            "constant/couplingProperties: locate",
+            MPI_COMM_WORLD
         );
         voidFraction_ = soilcfd::VoidFractionRegistry::instance().create
         (
@@ -196,8 +204,10 @@ Foam::demCoupling::demCoupling
             (
                 "constant/couplingProperties: voidFraction '"
               + dict_.lookupOrDefault<word>("voidFraction", "centre")
-              + "' needs a mesh that is a uniform box lattice of cells (blockMesh, one block);"
-                " this mesh is not one, or locate is 'general'. Use centre or divided"
+              + "' needs a mesh that is a uniform box lattice of cells (blockMesh, one block)"
+                " and, in parallel, pieces that are boxes of whole cells (decomposePar method"
+                " simple with n dividing the cell counts); this mesh or decomposition is not one,"
+                " or locate is 'general'. Use centre or divided"
             );
         }
         map_.reset(new soilcfd::CouplingMap(*locator_, *voidFraction_, MPI_COMM_WORLD));
@@ -283,7 +293,14 @@ void Foam::demCoupling::sampleFluid
         gradP = rho_*fvc::grad(p);
         fields.gradP = reinterpret_cast<const double*>(gradP().primitiveField().cdata());
     }
-    map_->sampleFluid(fields, local, timers_);
+    try
+    {
+        map_->sampleFluid(fields, local, timers_);
+    }
+    catch (const std::runtime_error& e)
+    {
+        fatal(std::string(e.what()) + " at t = " + mesh_.time().timeName());
+    }
 }
 
 
@@ -311,6 +328,18 @@ void Foam::demCoupling::finish(const scalar wallSeconds) const
     // Ranks differ; the master's table is the one shown (its phases add up).
     Info<< nl << "Coupled " << steps_ << " CFD steps x " << dem_->stepsPerCoupling()
         << " DEM steps" << nl << timers_.breakdown(wallSeconds).c_str() << endl;
+    if (Pstream::parRun())
+    {
+        // Per rank, so that imbalance and the neighbourhood's size show.
+        const soilcfd::ExchangeTraffic& t = map_->traffic();
+        const label perStep = max(steps_, label(1));
+        Pout<< "exchange: " << t.neighbours << " neighbour ranks, "
+            << t.rebuilds << " neighbourhood updates, "
+            << scalar(t.messages)/perStep << " messages and "
+            << 8e-3*scalar(t.doubles)/perStep << " kB sent per step, particles "
+            << scalar(t.inPlace)/perStep << " in place, "
+            << scalar(t.sent)/perStep << " sent per step" << endl;
+    }
 }
 
 

@@ -9,15 +9,22 @@
 // CFD -> DEM (sampleFluid): the fluid velocity, porosity and pressure gradient of the cell
 // holding each particle's centre, frozen for the next sub-cycle.
 //
-// Parallel exchange, simple form: every rank sees every particle (allgather) and sends
-// back what its cells hold. Cost O(N_global) per rank; issue #5 replaces it with
-// point-to-point exchange between overlapping ranks. On one rank nothing is communicated.
+// Parallel: LIGGGHTS and OpenFOAM decompose the same ranks each by its own rules. A
+// particle is handled in place where its DEM rank also holds all the cells it can touch
+// (no copy); otherwise it is sent point-to-point to the few ranks whose cells lie within
+// the model's reach of it, and its fluid state comes back from the one rank that holds its
+// centre. A particle whose shares fall on several ranks takes one more round trip to
+// normalise them. Nothing is sized by the global particle count; the only global
+// operations per coupling step are two small reductions (a neighbourhood-change flag and
+// the conservation check: particle count and volume, which also proves that no particle
+// is lost or counted twice).
 #include <mpi.h>
 
 #include <vector>
 
 #include "soilcfd/dem_engine.hpp"
 #include "soilcfd/locate.hpp"
+#include "soilcfd/neighbour_exchange.hpp"
 #include "soilcfd/timers.hpp"
 #include "soilcfd/void_fraction.hpp"
 
@@ -38,6 +45,16 @@ struct FluidFields {
   const double* gradP = nullptr;     // 3 per cell [Pa/m], may be null (model B)
 };
 
+// What the exchange did, on this rank, since the start.
+struct ExchangeTraffic {
+  int neighbours = 0;           // current number of neighbour ranks
+  int rebuilds = 0;             // times the neighbourhood was recomputed
+  long long messages = 0;       // non-empty point-to-point messages sent
+  long long doubles = 0;        // doubles sent
+  long long inPlace = 0;        // particle-steps handled without leaving their rank
+  long long sent = 0;           // particle-steps sent to another rank (copies)
+};
+
 class CouplingMap {
  public:
   CouplingMap(const CellLocator& locator, const VoidFractionModel& model, MPI_Comm comm);
@@ -45,23 +62,59 @@ class CouplingMap {
   void mapParticles(const LocalParticles& local, CellExchange& cells, Timers& timers);
   void sampleFluid(const FluidFields& fields, LocalParticles& local, Timers& timers);
 
+  // Particles whose centre is in the fluid, over all ranks (from the last mapParticles).
   long long particlesInFluid() const { return inFluid_; }
+  const ExchangeTraffic& traffic() const { return traffic_; }
 
  private:
+  // A particle this rank's cells see: one of its own, or one received from a neighbour.
+  struct Item {
+    int source;      // neighbour index it came from, -1 for this rank's own particle
+    int index;       // its index on its DEM rank
+    int hint;        // a cell of this rank near it, or -1
+    bool multi;      // its shares may fall on several ranks: normalised by its owner
+    Vec3 x, force;   // centre; mean drag over the sub-cycle
+    double radius, beta;
+    int centreCell = -1;
+    int shareBegin = 0, shareEnd = 0;
+    double share = 0.0;   // sum of its shares on this rank
+    double scale = 0.0;   // factor on the shares (0: not in the fluid)
+    bool centre = false;  // this rank holds its centre: it reports its fluid state
+  };
+
+  void updateNeighbourhood(const LocalParticles& local);
+  void sortToRanks(const LocalParticles& local);
+  void receive();
+  void normalise();
+  void deposit(CellExchange& cells);
+  void checkConservation(const CellExchange& cells);
+  double reachOf(double radius) const { return model_.reach(radius, locator_) + 1e-12; }
+
   const CellLocator& locator_;
   const VoidFractionModel& model_;
   MPI_Comm comm_;
   int rank_ = 0, size_ = 1;
-  // The particles as this rank sees them in the current step (all of them in parallel).
-  int total_ = 0, localOffset_ = 0;
-  std::vector<double> gathered_;    // Record::size per particle seen here
-  std::vector<double> sendBuffer_;  // this rank's records (parallel), fluid states coming back
-  std::vector<double> norm_;
-  std::vector<int> counts_, displs_;
-  std::vector<int> centreCell_;   // this rank's cell of each seen particle, or -1
+  Box cells_;  // around this rank's cells
+
+  // Neighbourhood: ranks whose cells may see this rank's particles, or the reverse.
+  NeighbourExchange exchange_;
+  Box recorded_ = Box::none();     // this rank's particles (with their reach), plus a margin
+  std::vector<Box> neighbourCells_;
+  double margin_ = -1.0;
+
+  std::vector<Item> items_;
+  std::vector<int> itemStart_;                  // first item received from neighbour k
+  std::vector<std::vector<double>> send_;       // per neighbour
+  std::vector<std::vector<int>> sentIndex_;     // per neighbour: local index of each particle sent
+  std::vector<double> recv_;
+  std::vector<int> recvStart_;
+  std::vector<double> norm_;                    // per own particle: sum of shares over ranks
+  std::vector<int> centreRank_;                 // per own particle: lowest rank holding its centre
+  std::vector<char> multi_;                     // per own particle
+  std::vector<char> got_;                       // per own particle: fluid records received
   std::vector<CellShare> shares_;
-  std::vector<int> shareStart_;
   long long inFluid_ = 0;
+  ExchangeTraffic traffic_;
 };
 
 }  // namespace soilcfd

@@ -10,6 +10,10 @@
 //    per coupling step) and falls back to a bin search.
 // Both reject points outside the mesh bounding box first, so particles in air above the
 // water cost two comparisons.
+#include <mpi.h>
+
+#include <array>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -23,6 +27,18 @@ struct Box {
   bool contains(Vec3 p) const {
     return p.x >= min.x && p.x <= max.x && p.y >= min.y && p.y <= max.y && p.z >= min.z &&
            p.z <= max.z;
+  }
+  bool empty() const { return !(min.x <= max.x && min.y <= max.y && min.z <= max.z); }
+  bool intersects(const Box& o) const {
+    return !empty() && !o.empty() && min.x <= o.max.x && o.min.x <= max.x && min.y <= o.max.y &&
+           o.min.y <= max.y && min.z <= o.max.z && o.min.z <= max.z;
+  }
+  bool containsBox(const Box& o) const { return o.empty() || (contains(o.min) && contains(o.max)); }
+  static Box around(Vec3 c, double r) { return {{c.x - r, c.y - r, c.z - r}, {c.x + r, c.y + r, c.z + r}}; }
+  static Box none() { return {{1e300, 1e300, 1e300}, {-1e300, -1e300, -1e300}}; }
+  void add(const Box& o) {
+    min = {std::fmin(min.x, o.min.x), std::fmin(min.y, o.min.y), std::fmin(min.z, o.min.z)};
+    max = {std::fmax(max.x, o.max.x), std::fmax(max.y, o.max.y), std::fmax(max.z, o.max.z)};
   }
 };
 
@@ -38,6 +54,9 @@ class CellLocator {
   // found at the previous coupling step) or -1.
   virtual int locate(Vec3 x, int hint) const = 0;
   virtual const char* name() const = 0;
+  // Box around this rank's cells (empty box if it has none): where the exchange sends
+  // the particles that may touch them.
+  virtual Box bounds() const = 0;
 };
 
 // The mesh as the general locator needs it: faces with their owner/neighbour cells and
@@ -61,20 +80,31 @@ class StructuredGridLocator final : public CellLocator {
   int locate(Vec3 x, int hint) const override;
   const char* name() const override { return "structured"; }
   const StructuredGridLocator* lattice() const override { return this; }
+  Box bounds() const override;
+
+  // In parallel this rank's cells are one box-shaped piece of the whole lattice. Indices,
+  // origin and counts below are those of the whole lattice, so that a model spreading a
+  // particle over neighbouring cells gives every rank the same shares of it; cellAt is -1
+  // for cells of other ranks. `offset` is the piece's first lattice cell per axis.
+  void embed(Vec3 globalOrigin, std::array<int, 3> globalCells, std::array<int, 3> offset);
 
   // Per axis (0, 1, 2 = x, y, z): lower corner, cell size and cell count of the lattice.
-  double origin(int axis) const { return axis == 0 ? origin_.x : axis == 1 ? origin_.y : origin_.z; }
-  double spacing(int axis) const { return axis == 0 ? spacing_.x : axis == 1 ? spacing_.y : spacing_.z; }
-  int n(int axis) const { return axis == 0 ? nx_ : axis == 1 ? ny_ : nz_; }
-  int cellAt(int i, int j, int k) const { return cellOfLattice_[i + nx_ * (j + ny_ * k)]; }
+  double origin(int axis) const { return origin_[axis]; }
+  double spacing(int axis) const { return spacing_[axis]; }
+  int n(int axis) const { return n_[axis]; }
+  int cellAt(int i, int j, int k) const;
+  // True if x lies in the whole lattice (this rank's piece or another's).
+  bool inLattice(Vec3 x) const;
 
   // Recognises a uniform box lattice; returns nullptr for any other mesh.
   static std::unique_ptr<StructuredGridLocator> detect(const PolyMesh& mesh);
 
  private:
-  Vec3 origin_, spacing_;
-  int nx_, ny_, nz_;
-  std::vector<int> cellOfLattice_;
+  std::array<double, 3> origin_, spacing_;
+  std::array<int, 3> n_;                // whole lattice
+  std::array<int, 3> offset_{0, 0, 0};  // this rank's piece: first cell and cell count
+  std::array<int, 3> piece_;
+  std::vector<int> cellOfLattice_;      // over the piece
 };
 
 class PolyMeshLocator final : public CellLocator {
@@ -82,6 +112,7 @@ class PolyMeshLocator final : public CellLocator {
   explicit PolyMeshLocator(const PolyMesh& mesh);
   int locate(Vec3 x, int hint) const override;
   const char* name() const override { return "general"; }
+  Box bounds() const override { return bounds_; }
 
   bool inside(Vec3 x, int cell) const;
 
@@ -104,7 +135,10 @@ class PolyMeshLocator final : public CellLocator {
 // Chooses the structured path when the mesh allows it, else the general one.
 // `mode` is "auto", "structured" or "general"; "structured" on a mesh that is not a box
 // lattice throws ConfigError naming `where`.
+// In parallel (`comm` of more than one rank) the choice is collective: structured only if
+// every rank's piece is a box lattice and together they tile one lattice (decomposePar's
+// simple and hierarchical methods on a one-block mesh), which each piece then knows.
 std::unique_ptr<CellLocator> makeLocator(const PolyMesh& mesh, const std::string& mode,
-                                         const std::string& where);
+                                         const std::string& where, MPI_Comm comm = MPI_COMM_SELF);
 
 }  // namespace soilcfd

@@ -22,11 +22,16 @@ class VoidFractionModel {
  public:
   virtual ~VoidFractionModel() = default;
   // Appends the shares of a particle at `centre` with `radius`, whose centre lies in
-  // `centreCell` (-1 if not in this mesh); returns the sum of the shares appended.
+  // `centreCell` (-1 if not in this mesh, or in another rank's cells); returns the sum of
+  // the shares appended. In parallel each rank appends its own cells' shares; their sum
+  // over ranks is the particle's in-mesh part.
   virtual double distribute(Vec3 centre, double radius, int centreCell, const CellLocator& locator,
                             std::vector<CellShare>& out) const = 0;
   // True if the model needs a box-lattice mesh (CellLocator::lattice() not null).
   virtual bool needsLattice() const { return false; }
+  // How far from the centre the shares of a particle of `radius` can reach [m]: the
+  // parallel exchange sends a particle to every rank whose cells lie that close.
+  virtual double reach(double radius, const CellLocator&) const { return radius; }
 };
 
 using VoidFractionRegistry = Registry<VoidFractionModel>;
