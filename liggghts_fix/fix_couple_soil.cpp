@@ -45,7 +45,7 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), model_(soilcfd::Formulation::B), drag_name("difelice"),
   buoyancy_(true), implicit_(true), rho_fluid(0.0), mu_fluid(0.0),
-  fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0)
+  fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0), restored(false)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
@@ -92,8 +92,12 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   peratom_flag = 1;
   size_peratom_cols = 3;
   peratom_freq = 1;
+  // The last step's fluid force also goes into restart files: velocity Verlet's first
+  // half-kick after a restart uses it, as it would have without the stop.
+  restart_peratom = 1;
   grow_arrays(atom->nmax);
   atom->add_callback(0);
+  atom->add_callback(1);
   create_attribute = 1;
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
 }
@@ -101,6 +105,7 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
 FixCoupleSoil::~FixCoupleSoil()
 {
   atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
   memory->destroy(fluid);
   memory->destroy(dragsum);
   memory->destroy(fluidforce);
@@ -144,7 +149,15 @@ void FixCoupleSoil::setup(int)
 {
   // The force at the start of a run (velocity Verlet's first half-kick) includes the
   // fluid force; it is the same state as the last step of the previous run, so it is
-  // not summed again.
+  // not summed again. After a restart that force is the one stored with the particles
+  // (the fluid state it came from is not kept).
+  if (restored) {
+    double **f = atom->f;
+    for (int i = 0; i < atom->nlocal; i++)
+      for (int k = 0; k < 3; k++) f[i][k] += fluidforce[i][k];
+    restored = false;
+    return;
+  }
   apply(false);
 }
 
@@ -277,6 +290,32 @@ int FixCoupleSoil::unpack_exchange(int nlocal, double *buf)
   memcpy(fluid[nlocal], buf, sizeof(double) * FluidRecord::size);
   memcpy(dragsum[nlocal], buf + FluidRecord::size, sizeof(double) * DragRecord::size);
   return FluidRecord::size + DragRecord::size;
+}
+
+int FixCoupleSoil::pack_restart(int i, double *buf)
+{
+  buf[0] = 4;  // LAMMPS convention: the chunk's length first
+  memcpy(buf + 1, fluidforce[i], sizeof(double) * 3);
+  return 4;
+}
+
+void FixCoupleSoil::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  memcpy(fluidforce[nlocal], &extra[nlocal][m + 1], sizeof(double) * 3);
+  restored = true;
+}
+
+int FixCoupleSoil::size_restart(int)
+{
+  return 4;
+}
+
+int FixCoupleSoil::maxsize_restart()
+{
+  return 4;
 }
 
 double FixCoupleSoil::memory_usage()

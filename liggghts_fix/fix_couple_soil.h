@@ -42,6 +42,10 @@ class FixCoupleSoil : public Fix {
   void set_arrays(int);
   int pack_exchange(int, double *);
   int unpack_exchange(int, double *);
+  int pack_restart(int, double *);
+  void unpack_restart(int, int);
+  int size_restart(int);
+  int maxsize_restart();
   double memory_usage();
 
   // --- accessed by the coupling session (liggghts_session.cpp) ---
@@ -73,6 +77,7 @@ class FixCoupleSoil : public Fix {
   double **dragsum;                   // per atom: soilcfd::DragRecord, summed over steps
   double **fluidforce;                // per atom: drag + buoyancy of the last step (f_ID[1..3])
   int nsteps;
+  bool restored;                      // fluidforce came from a restart file
 };
 
 }  // namespace LAMMPS_NS

@@ -93,22 +93,27 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   std::string fixCommand() const override { return fix_->command(); }
   void setFluidProperties(double rho, double mu) override { fix_->set_fluid_properties(rho, mu); }
   long long globalCount() const override { return static_cast<long long>(lmp_->atom->natoms); }
+  double time() const override { return lmp_->update->get_cur_time(); }
+  long long step() const override { return static_cast<long long>(lmp_->update->ntimestep); }
+
+  void writeRestart(const std::string &file) override {
+    quiet([&] { lmp_->input->one(("write_restart " + file).c_str()); });
+  }
+
+  void prepare() override {
+    // `run 0` sets LIGGGHTS up (neighbour lists, ghosts, fix init) and writes the start
+    // state's output. Its setup also clears the fix's per-particle fluid state, so the
+    // fluid is sampled after it; the coupled runs then continue without a new setup.
+    restoreClock();
+    quiet([&] { lmp_->input->one("run 0 post no"); });
+    restoreClock();
+  }
 
   void run(int steps) override {
     fix_->reset_accumulators();
     char cmd[64];
-    // The first run sets LIGGGHTS up (neighbour lists, fix init); later ones continue.
-    std::snprintf(cmd, sizeof cmd, first_ ? "run %d" : "run %d pre no post no", steps);
-    first_ = false;
-    FILE *screen = lmp_->screen;
-    if (options_.quietRuns && screen) {
-      if (!devnull_) devnull_ = std::fopen("/dev/null", "w");
-      lmp_->screen = devnull_;
-      gQuietLog = options_.logFile.c_str();
-    }
-    lmp_->input->one(cmd);
-    lmp_->screen = screen;
-    gQuietLog = nullptr;
+    std::snprintf(cmd, sizeof cmd, "run %d pre no post no", steps);
+    quiet([&] { lmp_->input->one(cmd); });
   }
 
   soilcfd::LocalParticles particles() override {
@@ -127,12 +132,35 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   }
 
  private:
+  // A restarted DEM (read_restart) has its step count, but LIGGGHTS 3.8 starts its clock
+  // at 0 on the first run; with the coupling's fixed timestep the time is steps x dt, so
+  // the script's `time` goes on from the restart.
+  void restoreClock() {
+    LAMMPS_NS::Update *u = lmp_->update;
+    if (u->ntimestep == 0) return;
+    u->atime = static_cast<double>(u->ntimestep) * u->dt;
+    u->atimestep = u->ntimestep;
+  }
+
+  // Runs `command` with LIGGGHTS' screen output to the log only (quietDem on).
+  template <class Command>
+  void quiet(Command command) {
+    FILE *screen = lmp_->screen;
+    if (options_.quietRuns && screen) {
+      if (!devnull_) devnull_ = std::fopen("/dev/null", "w");
+      lmp_->screen = devnull_;
+      gQuietLog = options_.logFile.c_str();
+    }
+    command();
+    lmp_->screen = screen;
+    gQuietLog = nullptr;
+  }
+
   soilcfd::LiggghtsOptions options_;
   MPI_Comm comm_;
   LAMMPS_NS::LAMMPS *lmp_ = nullptr;
   LAMMPS_NS::FixCoupleSoil *fix_ = nullptr;
   FILE *devnull_ = nullptr;
-  bool first_ = true;
 };
 
 }  // namespace

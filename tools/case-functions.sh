@@ -44,10 +44,24 @@ run_solver() {
       set_entry system/decomposeParDict method simple
       set_entry system/decomposeParDict coeffs "{ n (1 1 $np); }"
       decomposePar -force > log.decomposePar 2>&1 || { tail -20 log.decomposePar >&2; die "decomposePar failed"; }
-      mpirun --oversubscribe -np "$np" "$SOILFOAM" -parallel 2>&1 | tee log.soilFoam | grep -E '^progress|ERROR|FATAL|^--> ' || true
+    fi )
+  launch_solver "$run_dir" "$np" log.soilFoam
+}
+
+# launch_solver RUN_DIR NP LOG: soilFoam on the case as it is (a restarted run continues
+# from its latest time: startFrom latestTime); log in RUN_DIR/CFD/LOG.
+launch_solver() {
+  local run_dir=$1 np=${2:-1} log=${3:-log.soilFoam}
+  ( cd "$run_dir/CFD"
+    if [ "$np" -gt 1 ]; then
+      # More ranks than cores: shared-memory transport busy-polls and a waiting rank steals
+      # the core of a working one (5x slower here); TCP waits in the kernel instead.
+      local transport=()
+      [ "$np" -gt "$(nproc)" ] && transport=(--mca btl self,tcp)
+      mpirun --oversubscribe "${transport[@]}" -np "$np" "$SOILFOAM" -parallel 2>&1 | tee "$log" | grep -E '^progress|ERROR|FATAL|^--> ' || true
     else
-      "$SOILFOAM" 2>&1 | tee log.soilFoam | grep -E '^progress|ERROR|FATAL|^--> ' || true
+      "$SOILFOAM" 2>&1 | tee "$log" | grep -E '^progress|ERROR|FATAL|^--> ' || true
     fi
-    grep -q '^End' log.soilFoam || { tail -30 log.soilFoam >&2; die "soilFoam did not finish; log: $run_dir/CFD/log.soilFoam"; }
-    sed -n '/^Timing breakdown/,/total/p' log.soilFoam )
+    grep -q '^End' "$log" || { tail -30 "$log" >&2; die "soilFoam did not finish; log: $run_dir/CFD/$log"; }
+    sed -n '/^Timing breakdown/,/total/p' "$log" )
 }

@@ -37,6 +37,17 @@ def slip_velocity(n, d, rho_p, rho_f, mu, g):
     return 0.5 * (lo + hi)
 
 
+def read_series(path):
+    """Rows of series.csv by time; a resumed run appends a title and rows from its restart
+    time on, so the last row of each time wins."""
+    by_time = {}
+    for r in csv.DictReader(open(path)):
+        if r["t"] == "t":
+            continue
+        by_time[round(float(r["t"]), 9)] = r
+    return [by_time[t] for t in sorted(by_time)]
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("results")
@@ -44,7 +55,7 @@ def main():
     ap.add_argument("--check", type=float, default=None)
     a = ap.parse_args()
     par = json.load(open(os.path.join(a.results, "parameters.json")))
-    rows = list(csv.DictReader(open(os.path.join(a.results, "series.csv"))))
+    rows = read_series(os.path.join(a.results, "series.csv"))
     t = [float(r["t"]) for r in rows]
     vi = [float(r["vz_interior"]) for r in rows]
     va = [float(r["vz_all"]) for r in rows]

@@ -32,6 +32,38 @@ const Foam::wordList allowedKeywords
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
+Foam::fileName Foam::demCoupling::restartFile(const word& timeName) const
+{
+    const Time& runTime = mesh_.time();
+    return runTime.rootPath()/runTime.globalCaseName()/"demRestart"/(timeName + ".restart");
+}
+
+
+void Foam::demCoupling::checkResumed(const fileName& restart) const
+{
+    const scalar t = mesh_.time().value();
+    const scalar dt = dem_->timestep();
+    if (dem_->step() == 0)
+    {
+        fatal
+        (
+            dict_.get<fileName>("demScript") + ": this run starts at t = "
+          + mesh_.time().timeName() + " from " + restart + ", but the script did not"
+            " read it (LIGGGHTS is at step 0). Read it when restarted == 1: see README,"
+            " Restart"
+        );
+    }
+    if (mag(dem_->time() - t) > 0.5*dt)
+    {
+        fatal
+        (
+            restart + ": the DEM state is at t = " + std::to_string(dem_->time())
+          + " s, the fluid at t = " + mesh_.time().timeName() + " s"
+        );
+    }
+}
+
+
 void Foam::demCoupling::checkKeywords() const
 {
     for (const word& key : dict_.toc())
@@ -163,8 +195,33 @@ Foam::demCoupling::demCoupling
                 options.variables.push_back({e.keyword(), os.str()});
             }
         }
+        // A run that starts after t = 0 continues from the DEM state written with
+        // the fields of its start time.
+        const fileName restart = restartFile(mesh.time().timeName());
+        const bool resumed = mesh.time().value() > 0;
+        if (resumed && !isFile(restart))
+        {
+            throw soilcfd::ConfigError
+            (
+                "system/controlDict: the run starts at t = " + mesh.time().timeName()
+              + " but there is no DEM state for it (" + restart + "); a run killed while"
+                " writing leaves such a time directory: delete it and start again"
+            );
+        }
+        options.variables.push_back({"restarted", resumed ? "1" : "0"});
+        options.variables.push_back({"restart_file", resumed ? restart : "none"});
+        if (resumed)
+        {
+            options.logFile += "." + mesh.time().timeName();
+        }
         dem_ = soilcfd::startLiggghts(MPI_COMM_WORLD, options);
         dem_->setFluidProperties(rho_, mu_);
+        if (resumed)
+        {
+            checkResumed(restart);
+            Info<< "Coupling: resumed at t = " << mesh.time().timeName()
+                << " from " << restart << nl;
+        }
 
         const soilcfd::SubCycleSchedule schedule
         (
@@ -243,6 +300,10 @@ void Foam::demCoupling::initialise
     const volScalarField& p
 )
 {
+    {
+        soilcfd::Timers::Scope t(timers_, soilcfd::Phase::DEM);
+        dem_->prepare();
+    }
     mapToCells(n, nullptr, nullptr);
     sampleFluid(U, n, p);
 }
@@ -320,6 +381,17 @@ Foam::demCoupling::ddtPorosity(const volScalarField& n) const
             dimensionedScalar("zero", dimless/dimTime, 0)
         )
     );
+}
+
+
+void Foam::demCoupling::writeRestart()
+{
+    const fileName file = restartFile(mesh_.time().timeName());
+    if (Pstream::master())
+    {
+        mkDir(file.path());
+    }
+    dem_->writeRestart(file);
 }
 
 

@@ -17,6 +17,11 @@ Description
         demLog        "log.liggghts";
         demVariables  { name value; }    // passed to LIGGGHTS as -var name value
 
+    Restart: at every write time the DEM state goes to demRestart/<time>.restart
+    in the case; a run started from a later time (startFrom latestTime) passes
+    -var restarted 1 -var restart_file <that file> to the script, which reads it
+    instead of creating the particles (README, "Restart").
+
 SourceFiles
     demCoupling.C
 
@@ -64,6 +69,12 @@ class demCoupling
 
         //- Unknown keywords are typos: name them and list the allowed ones
         void checkKeywords() const;
+
+        //- Where the DEM state of time `timeName` is kept: demRestart/ in the case
+        fileName restartFile(const word& timeName) const;
+
+        //- On a restarted run, the DEM must have read the restart of this time
+        void checkResumed(const fileName& restart) const;
 
         //- Particles -> cells: porosity, drag force density, K
         void mapToCells(volScalarField& n, volVectorField* F, volScalarField* K);
@@ -120,6 +131,9 @@ public:
         {
             return inFluid_;
         }
+
+        //- DEM state next to the fields just written (restart point)
+        void writeRestart();
 
         //- Timing breakdown and summary at the end of the run
         void finish(const scalar wallSeconds) const;

@@ -79,7 +79,13 @@ int main(int argc, char *argv[])
 
         {
             soilcfd::Timers::Scope out(coupling.timers(), soilcfd::Phase::Output);
+            // Fields first, then the DEM state: a time directory is a restart
+            // point once both are there.
             runTime.write();
+            if (runTime.writeTime())
+            {
+                coupling.writeRestart();
+            }
         }
         progress.update(runTime, coupling.particlesInFluid());
     }

@@ -41,11 +41,19 @@ class DemEngine {
   virtual std::string fixCommand() const = 0;   // for messages: "fix cfd all couple/soil ..."
   // Fluid properties the per-step drag needs; set once by the CFD side.
   virtual void setFluidProperties(double rhoFluid, double mu) = 0;
+  // Sets the DEM up for the coupled runs without advancing it; once, before the first
+  // exchange (which must come after it).
+  virtual void prepare() = 0;
   // Advances the DEM by `steps` steps (resets the drag accumulators first).
   virtual void run(int steps) = 0;
   virtual LocalParticles particles() = 0;
   // Number of coupled particles over all ranks.
   virtual long long globalCount() const = 0;
+  // DEM time [s] and step count (a restarted DEM continues its own).
+  virtual double time() const = 0;
+  virtual long long step() const = 0;
+  // Writes the DEM state (particles, contact history, walls) to `file`. Collective.
+  virtual void writeRestart(const std::string& file) = 0;
 };
 
 }  // namespace soilcfd
