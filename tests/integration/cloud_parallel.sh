@@ -1,0 +1,16 @@
+#!/usr/bin/env bash
+# The cloud of 5184 grains on 1, 2 and 4 ranks (4 oversubscribed on this machine): each
+# within 1 % of the hindered settling velocity, and 2 and 4 ranks the same as 1 grain by
+# grain. Tolerance: the exchange must not change the physics; what is left is the linear
+# solvers' (PCG iterates depend on the decomposition, p tolerance 1e-9): 1e-6 of v_h in
+# velocity (5e-8 m/s) and that over the run's 0.1 s in position (5e-9 m = 1e-5 d).
+# Measured: interior mean 8e-10 m/s; single grains 1e-8 m/s and 6e-10 m.
+set -euo pipefail
+out=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
+for np in 1 2 4; do
+  "$root/cases/cloud/Allrun" --smoke -np "$np" --out "$out/np$np" --check 0.01
+done
+for np in 2 4; do
+  /usr/bin/python3 "$root/tests/integration/compare_runs.py" "$out/np1" "$out/np$np" 5e-8 5e-9
+done
