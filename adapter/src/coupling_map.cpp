@@ -229,6 +229,7 @@ void CouplingMap::checkConservation(const CellExchange& cells) {
   for (double v : cells.particleVolume) sums[2] += v;
   if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm_);
   inFluid_ = std::llround(sums[0]);
+  volumeInCells_ = sums[2];
   if (std::abs(sums[2] - sums[1]) > 1e-9 * std::max(sums[1], 1e-300))
     throw std::runtime_error("coupling exchange: particle volume in the cells " + std::to_string(sums[2]) +
                              " m^3 differs from that of the " + std::to_string(inFluid_) +

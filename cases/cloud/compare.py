@@ -98,7 +98,15 @@ def main():
         fig.savefig(os.path.join(a.results, "settling_velocity.png"), dpi=120)
     except ImportError:
         pass
-    if atoms != {par["grains"]}:
+    if par.get("churn"):
+        # grains come and go: the count must have risen (rain) and fallen (drain)
+        counts = [int(float(r["atoms"])) for r in rows]
+        rose = any(b > a for a, b in zip(counts, counts[1:]))
+        fell = any(b < a for a, b in zip(counts, counts[1:]))
+        print(f"cloud: grains from {counts[0]} to {max(counts)} (rain) to {counts[-1]} at the end (drain)")
+        if not (rose and fell):
+            sys.exit(f"FAIL: --churn run without both insertion and deletion: counts {sorted(atoms)}")
+    elif atoms != {par["grains"]}:
         sys.exit(f"FAIL: grain count changed: {sorted(atoms)} (expected {par['grains']})")
     if a.check is not None and abs(err) > a.check:
         sys.exit(f"FAIL: interior velocity off by {100 * err:+.2f} % (tolerance {100 * a.check:.1f} %)")

@@ -8,6 +8,8 @@
 #include "soilcfd/errors.hpp"
 #include "soilcfd/subcycle.hpp"
 
+#include <sys/resource.h>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -322,6 +324,27 @@ void Foam::demCoupling::evolve
     }
     mapToCells(n, &F, &K);
     ++steps_;
+    if (Pstream::master())
+    {
+        // What the exchange saw, against the DEM's own count: with a mesh that covers
+        // the DEM domain the two are equal at every step (tests/integration/cloud_churn.sh)
+        if (!couplingLog_.valid())
+        {
+            const Time& runTime = mesh_.time();
+            couplingLog_.reset
+            (
+                new OFstream
+                (
+                    runTime.rootPath()/runTime.globalCaseName()
+                   /("coupling_" + runTime.timeName(runTime.startTime().value()) + ".csv")
+                )
+            );
+            couplingLog_() << "t,dem_particles,particles_in_fluid,particle_volume_in_cells" << nl;
+        }
+        couplingLog_().precision(12);
+        couplingLog_() << mesh_.time().value() << ',' << label(dem_->globalCount()) << ','
+            << label(map_->particlesInFluid()) << ',' << map_->volumeInCells() << endl;
+    }
     if (clampedCells_ > 0)
     {
         WarningInFunction
@@ -400,6 +423,13 @@ void Foam::demCoupling::finish(const scalar wallSeconds) const
     // Ranks differ; the master's table is the one shown (its phases add up).
     Info<< nl << "Coupled " << steps_ << " CFD steps x " << dem_->stepsPerCoupling()
         << " DEM steps" << nl << timers_.breakdown(wallSeconds).c_str() << endl;
+    // Peak resident memory of each rank (both codes and the exchange): it must depend on
+    // the rank's own particles and cells, not on the global count.
+    struct rusage usage;
+    getrusage(RUSAGE_SELF, &usage);
+    Pout<< "memory: peak resident " << scalar(usage.ru_maxrss)/1024.0 << " MB, "
+        << dem_->particles().count << " particles and " << mesh_.nCells()
+        << " cells on this rank" << endl;
     if (Pstream::parRun())
     {
         // Per rank, so that imbalance and the neighbourhood's size show.

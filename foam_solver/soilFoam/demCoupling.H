@@ -63,6 +63,7 @@ class demCoupling
         label inFluid_;
         label clampedCells_;
         label steps_;
+        autoPtr<OFstream> couplingLog_;   // coupling.csv: one row per CFD step (master)
 
 
     // Private Member Functions

@@ -58,3 +58,6 @@ add_test(NAME cloud_restart
 set_tests_properties(cloud_restart PROPERTIES DEPENDS cloud_parallel)
 set_tests_properties(cloud_parallel cloud_restart PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
                      LABELS integration TIMEOUT 1200)
+# Grains inserted and deleted mid-run on 1, 2, 4 ranks: never lost, never counted twice.
+add_test(NAME cloud_churn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cloud_churn.sh ${OUT}/cloud-churn)
+set_tests_properties(cloud_churn PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 1200)

@@ -64,6 +64,8 @@ class CouplingMap {
 
   // Particles whose centre is in the fluid, over all ranks (from the last mapParticles).
   long long particlesInFluid() const { return inFluid_; }
+  // Their volume as mapped to the cells, over all ranks [m^3].
+  double volumeInCells() const { return volumeInCells_; }
   const ExchangeTraffic& traffic() const { return traffic_; }
 
  private:
@@ -114,6 +116,7 @@ class CouplingMap {
   std::vector<char> got_;                       // per own particle: fluid records received
   std::vector<CellShare> shares_;
   long long inFluid_ = 0;
+  double volumeInCells_ = 0.0;
   ExchangeTraffic traffic_;
 };
 
