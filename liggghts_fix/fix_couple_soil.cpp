@@ -45,7 +45,7 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), model_(soilcfd::Formulation::B), drag_name("difelice"),
   buoyancy_(true), implicit_(true), rho_fluid(0.0), mu_fluid(0.0),
-  fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0), restored(false)
+  fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0), have_last(false)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
@@ -147,15 +147,14 @@ void FixCoupleSoil::init()
 
 void FixCoupleSoil::setup(int)
 {
-  // The force at the start of a run (velocity Verlet's first half-kick) includes the
-  // fluid force; it is the same state as the last step of the previous run, so it is
-  // not summed again. After a restart that force is the one stored with the particles
-  // (the fluid state it came from is not kept).
-  if (restored) {
+  // The force at the start of a run is velocity Verlet's first half-kick. Once the fix
+  // has a last step's fluid force (from the previous run, or from a restart file) that is
+  // the one used, as it would be without the new setup; the fluid state it came from is
+  // not kept. Only the very first setup evaluates it (particles not in the fluid yet).
+  if (have_last) {
     double **f = atom->f;
     for (int i = 0; i < atom->nlocal; i++)
       for (int k = 0; k < 3; k++) f[i][k] += fluidforce[i][k];
-    restored = false;
     return;
   }
   apply(false);
@@ -165,6 +164,7 @@ void FixCoupleSoil::post_force(int)
 {
   apply(true);
   ++nsteps;
+  have_last = true;
 }
 
 void FixCoupleSoil::reset_accumulators()
@@ -305,7 +305,7 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   memcpy(fluidforce[nlocal], &extra[nlocal][m + 1], sizeof(double) * 3);
-  restored = true;
+  have_last = true;
 }
 
 int FixCoupleSoil::size_restart(int)

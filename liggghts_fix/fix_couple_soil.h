@@ -77,7 +77,7 @@ class FixCoupleSoil : public Fix {
   double **dragsum;                   // per atom: soilcfd::DragRecord, summed over steps
   double **fluidforce;                // per atom: drag + buoyancy of the last step (f_ID[1..3])
   int nsteps;
-  bool restored;                      // fluidforce came from a restart file
+  bool have_last;                     // fluidforce holds a last step's force (run or restart)
 };
 
 }  // namespace LAMMPS_NS

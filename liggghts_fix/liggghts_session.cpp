@@ -98,6 +98,9 @@ class LiggghtsSession final : public soilcfd::DemEngine {
 
   void writeRestart(const std::string &file) override {
     quiet([&] { lmp_->input->one(("write_restart " + file).c_str()); });
+    // write_restart re-initialises LIGGGHTS and migrates particles between ranks, so the
+    // neighbour lists of the last run are stale: the next run sets up again.
+    setupNeeded_ = true;
   }
 
   void prepare() override {
@@ -112,7 +115,8 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   void run(int steps) override {
     fix_->reset_accumulators();
     char cmd[64];
-    std::snprintf(cmd, sizeof cmd, "run %d pre no post no", steps);
+    std::snprintf(cmd, sizeof cmd, setupNeeded_ ? "run %d post no" : "run %d pre no post no", steps);
+    setupNeeded_ = false;
     quiet([&] { lmp_->input->one(cmd); });
   }
 
@@ -161,6 +165,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   LAMMPS_NS::LAMMPS *lmp_ = nullptr;
   LAMMPS_NS::FixCoupleSoil *fix_ = nullptr;
   FILE *devnull_ = nullptr;
+  bool setupNeeded_ = false;
 };
 
 }  // namespace

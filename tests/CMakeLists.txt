@@ -4,6 +4,12 @@ add_executable(adapter_tests ${UNIT_TESTS})
 target_link_libraries(adapter_tests PRIVATE soilcfd::adapter GTest::gtest)
 include(GoogleTest)
 gtest_discover_tests(adapter_tests PROPERTIES LABELS unit)
+# The point-to-point exchange on 3 ranks against the serial mapping (ParallelExchangeTest).
+find_program(MPIEXEC_BIN NAMES mpiexec mpirun)
+add_test(NAME parallel_exchange_3_ranks
+         COMMAND ${MPIEXEC_BIN} --oversubscribe --allow-run-as-root -np 3 $<TARGET_FILE:adapter_tests>
+                 --gtest_filter=Models/ParallelExchange.*)
+set_tests_properties(parallel_exchange_3_ranks PROPERTIES LABELS unit TIMEOUT 300)
 
 if(SOILCFD_WITH_HOSTS)
   add_subdirectory(integration)

@@ -1,0 +1,113 @@
+// The point-to-point exchange against the serial mapping, on however many ranks the test
+// runs (1 in the unit suite; 3 in `parallel_exchange_3_ranks`). The lattice is cut into z
+// slabs, one per rank, and each particle is owned by rank i % size whatever its position,
+// so most particles live on a rank that holds none of their cells: every rank must get
+// exactly the volume, drag and beta the serial mapping gives its cells, and every
+// particle the fluid state of the cell holding its centre.
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <random>
+
+#include "mesh_fixtures.hpp"
+#include "soilcfd/coupling_map.hpp"
+#include "soilcfd/void_fraction.hpp"
+
+namespace soilcfd {
+namespace {
+
+constexpr int kNx = 5, kNy = 4, kNz = 6, kParticles = 300, kSteps = 4;
+
+struct Particles {
+  std::vector<double> x, v, r, drag, fluid;
+  LocalParticles view() {
+    LocalParticles p;
+    p.count = static_cast<int>(r.size());
+    p.x = x.data(); p.v = v.data(); p.radius = r.data(); p.drag = drag.data(); p.fluid = fluid.data();
+    p.stepsAccumulated = kSteps;
+    return p;
+  }
+  void add(const double* xi, double ri, const double* di) {
+    x.insert(x.end(), xi, xi + 3);
+    v.insert(v.end(), 3, 0.0);
+    r.push_back(ri);
+    drag.insert(drag.end(), di, di + DragRecord::size);
+    fluid.insert(fluid.end(), FluidRecord::size, 0.0);
+  }
+};
+
+class ParallelExchange : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(ParallelExchange, EachRankGetsTheSerialSharesOfItsCellsAndEachParticleItsCentreCell) {
+  int rank = 0, size = 1;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &size);
+  ASSERT_LE(size, kNz) << "one slab of cells per rank at least";
+  const int k0 = kNz * rank / size, k1 = kNz * (rank + 1) / size;
+
+  // The same particles on every rank (same seed); rank i % size owns particle i.
+  std::mt19937 rng(17);
+  std::uniform_real_distribution<double> ux(-0.3, kNx + 0.3), uy(-0.3, kNy + 0.3), uz(-0.3, kNz + 0.3),
+      ur(0.1, 0.35), uf(-1, 1);
+  Particles all, mine;
+  std::vector<int> ownedIndex;
+  for (int i = 0; i < kParticles; ++i) {
+    const double xi[3] = {ux(rng), uy(rng), uz(rng)};
+    const double ri = ur(rng);
+    const double di[DragRecord::size] = {kSteps * uf(rng), kSteps * uf(rng), kSteps * uf(rng), kSteps * std::abs(uf(rng))};
+    all.add(xi, ri, di);
+    if (i % size == rank) { mine.add(xi, ri, di); ownedIndex.push_back(i); }
+  }
+
+  auto model = VoidFractionRegistry::instance().create(GetParam(), "test");
+  Timers timers;
+  // Serial reference on the whole lattice (cell id = lattice index).
+  const PolyMesh whole = test::hexMesh({{0, 0, 0}, {1, 1, 1}, kNx, kNy, kNz});
+  auto wholeLoc = makeLocator(whole, "auto", "test");
+  CouplingMap serial(*wholeLoc, *model, MPI_COMM_SELF);
+  CellExchange ref;
+  ref.reset(whole.nCells());
+  LocalParticles allView = all.view();
+  serial.mapParticles(allView, ref, timers);
+
+  // This rank's slab, placed in the whole lattice by the collective factory.
+  const PolyMesh slab = test::hexMesh({{0, 0, double(k0)}, {1, 1, 1}, kNx, kNy, k1 - k0});
+  auto loc = makeLocator(slab, "auto", "test", MPI_COMM_WORLD);
+  ASSERT_STREQ(loc->name(), "structured");
+  CouplingMap map(*loc, *model, MPI_COMM_WORLD);
+  CellExchange cells;
+  cells.reset(slab.nCells());
+  LocalParticles view = mine.view();
+  map.mapParticles(view, cells, timers);
+  EXPECT_EQ(map.particlesInFluid(), serial.particlesInFluid());
+  for (int c = 0; c < slab.nCells(); ++c) {
+    const int g = c + kNx * kNy * k0;  // lattice index of slab cell c
+    EXPECT_NEAR(cells.particleVolume[c], ref.particleVolume[g], 1e-13) << "cell " << g;
+    EXPECT_NEAR(cells.force[c].x, ref.force[g].x, 1e-12) << "cell " << g;
+    EXPECT_NEAR(cells.force[c].z, ref.force[g].z, 1e-12) << "cell " << g;
+    EXPECT_NEAR(cells.beta[c], ref.beta[g], 1e-12) << "cell " << g;
+  }
+
+  // Fluid fields as functions of the lattice index: each particle must get its centre's.
+  std::vector<double> U(3 * slab.nCells()), por(slab.nCells());
+  for (int c = 0; c < slab.nCells(); ++c) {
+    const int g = c + kNx * kNy * k0;
+    U[3 * c] = g; U[3 * c + 1] = -g; U[3 * c + 2] = 0.5 * g; por[c] = 0.4 + 0.001 * g;
+  }
+  map.sampleFluid({U.data(), por.data(), nullptr}, view, timers);
+  for (std::size_t n = 0; n < ownedIndex.size(); ++n) {
+    const double* s = &mine.fluid[FluidRecord::size * n];
+    const int g = wholeLoc->locate(load3(&mine.x[3 * n]), -1);
+    if (g < 0) { EXPECT_EQ(s[FluidRecord::Cell], 0.0) << "particle " << ownedIndex[n]; continue; }
+    int expectRank = 0;  // the rank whose slab holds the centre's layer
+    while (expectRank + 1 < size && kNz * (expectRank + 1) / size <= g / (kNx * kNy)) ++expectRank;
+    EXPECT_EQ(s[FluidRecord::Ux], double(g)) << "particle " << ownedIndex[n];
+    EXPECT_EQ(s[FluidRecord::Porosity], 0.4 + 0.001 * g);
+    EXPECT_EQ(s[FluidRecord::CellRank], expectRank + 1.0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(Models, ParallelExchange, ::testing::Values("centre", "divided", "trilinear", "hat"));
+
+}  // namespace
+}  // namespace soilcfd
