@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The cloud of 5184 grains on 1, 2 and 4 ranks (4 oversubscribed on this machine): each
 # within 1 % of the hindered settling velocity, and 2 and 4 ranks the same as 1 grain by
-# grain. Tolerance: the exchange must not change the physics; what is left is the linear
+# grain; then on a checkerboard decomposition against serial. Tolerance: the exchange must not change the physics; what is left is the linear
 # solvers' (PCG iterates depend on the decomposition, p tolerance 1e-9): 1e-6 of v_h in
 # velocity (5e-8 m/s) and that over the run's 0.1 s in position (5e-9 m = 1e-5 d).
 # Measured: interior mean 8e-10 m/s; single grains 1e-8 m/s and 6e-10 m.
@@ -14,3 +14,11 @@ done
 for np in 2 4; do
   /usr/bin/python3 "$root/tests/integration/compare_runs.py" "$out/np1" "$out/np$np" 5e-8 5e-9
 done
+
+# Any decomposition: cells dealt to 2 ranks like a checkerboard (decomposePar manual; no
+# piece is a box, every face a processor face, so the general locator and the divided
+# void fraction run), against serial, 0.03 s.
+"$root/cases/cloud/Allrun" --smoke --end 0.03 --void-fraction divided --out "$out/divided-np1" | grep -E '^cloud: interior'
+"$root/cases/cloud/Allrun" --smoke --end 0.03 --void-fraction divided -np 2 --method checkerboard \
+  --out "$out/divided-checkerboard" | grep -E '^cloud: interior'
+MIN_COMMON_TIMES=30 /usr/bin/python3 "$root/tests/integration/compare_runs.py" "$out/divided-np1" "$out/divided-checkerboard" 5e-8 5e-9
