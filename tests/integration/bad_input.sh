@@ -57,6 +57,14 @@ expect_error inconsistent_time_steps \
   "sed -i 's/^deltaT .*/deltaT 2e-3;/' system/controlDict" \
   "system/controlDict: deltaT = 0.002 s does not match" "100 DEM steps x 1e-05 s = 0.001 s" "every"
 
+# Restarts: a later start time without its DEM state, and a script that does not read it.
+expect_error restart_without_dem_state \
+  "cp -r 0 0.1 && sed -i 's/^startFrom .*/startFrom latestTime;/' system/controlDict" \
+  "the run starts at t = 0.1 but there is no DEM state for it" "demRestart/0.1.restart"
+expect_error restart_script_ignores_it \
+  "cp -r 0 0.1 && mkdir demRestart && touch demRestart/0.1.restart && sed -i 's/^startFrom .*/startFrom latestTime;/' system/controlDict" \
+  "this run starts at t = 0.1" "but the script did not read it" "restarted == 1"
+
 # A particle leaving the DEM domain: the box top is lowered below the release point... no:
 # the particle is thrown sideways out of the box. Rows of trajectory.csv written before the
 # error must still be there.
