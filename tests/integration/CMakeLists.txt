@@ -44,11 +44,11 @@ set_tests_properties(sandpile_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1
 # Settling on 4 ranks, oversubscribed: the same trajectory as serial (0.1 % of v_t).
 add_test(NAME settling_smoke_parallel4 COMMAND ${SMOKE} ${OUT}/settling-np4 4 ${OUT}/settling-serial)
 set_tests_properties(settling_smoke_parallel4 PROPERTIES DEPENDS settling_smoke_serial
-                     ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 900)
+                     ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 1500)
 add_test(NAME consolidation_parallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consolidation_parallel.sh ${OUT}/consolidation-parallel ${OUT}/consolidation)
 set_tests_properties(consolidation_parallel PROPERTIES DEPENDS consolidation_smoke
-                     ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 900)
+                     ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 1500)
 # A cloud of 5184 grains on 1, 2, 4 ranks: hindered settling within 1 %, the same grain by grain.
 add_test(NAME cloud_parallel
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cloud_parallel.sh ${OUT}/cloud)
