@@ -34,17 +34,17 @@ set_entry() {
   VALUE="$value" KEY="$key" perl -0pi -e 's/^(\s*)\Q$ENV{KEY}\E(\s+)(\{[^}]*\}|[^;\n]*;)/$1$ENV{KEY}$2$ENV{VALUE}/m' "$file"
 }
 
-# run_solver RUN_DIR NP [N]: blockMesh, (decomposePar, method simple with the ranks per
-# axis N, default "1 1 NP",) soilFoam; logs in RUN_DIR/CFD.
+# run_solver RUN_DIR NP [METHOD COEFFS]: blockMesh, (decomposePar with METHOD and its COEFFS,
+# default simple "{ n (1 1 NP); }",) soilFoam; logs in RUN_DIR/CFD.
 run_solver() {
-  local run_dir=$1 np=${2:-1} split=${3:-"1 1 ${2:-1}"}
+  local run_dir=$1 np=${2:-1} method=${3:-simple} coeffs=${4:-"{ n (1 1 ${2:-1}); }"}
   ( cd "$run_dir/CFD"
     blockMesh > log.blockMesh 2>&1 || { tail -20 log.blockMesh >&2; die "blockMesh failed in $run_dir/CFD"; }
     if [ "$np" -gt 1 ]; then
       set_entry system/decomposeParDict numberOfSubdomains "$np"
-      set_entry system/decomposeParDict method simple
-      set_entry system/decomposeParDict coeffs "{ n ($split); }"
-      decomposePar -force > log.decomposePar 2>&1 || { tail -20 log.decomposePar >&2; die "decomposePar failed"; }
+      set_entry system/decomposeParDict method "$method"
+      set_entry system/decomposeParDict coeffs "$coeffs"
+      decomposePar -force > log.decomposePar 2>&1 || { tail -20 log.decomposePar >&2; die "decomposePar ($method) failed"; }
     fi )
   launch_solver "$run_dir" "$np" log.soilFoam
 }

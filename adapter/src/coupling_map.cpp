@@ -39,12 +39,18 @@ CouplingMap::CouplingMap(const CellLocator& locator, const VoidFractionModel& mo
   MPI_Comm_size(comm_, &size_);
 }
 
+// Where each own particle's shares can go: its centre plus the model's reach.
+void CouplingMap::computeReach(const LocalParticles& local) {
+  reach_.resize(local.count);
+  for (int i = 0; i < local.count; ++i) reach_[i] = Box::around(load3(local.x + 3 * i), reachOf(local.radius[i]));
+}
+
 // The neighbourhood is recomputed only when this rank's particles (with their reach) leave
 // the box recorded last time, on any rank: one flag reduced per step, and then one gather
 // of two boxes per rank.
 void CouplingMap::updateNeighbourhood(const LocalParticles& local) {
   Box mine = Box::none();
-  for (int i = 0; i < local.count; ++i) mine.add(Box::around(load3(local.x + 3 * i), reachOf(local.radius[i])));
+  for (const Box& b : reach_) mine.add(b);
   int change = (margin_ < 0 || !recorded_.containsBox(mine)) ? 1 : 0;
   MPI_Allreduce(MPI_IN_PLACE, &change, 1, MPI_INT, MPI_MAX, comm_);
   if (!change) return;
@@ -102,7 +108,7 @@ void CouplingMap::sortToRanks(const LocalParticles& local) {
   std::vector<int> targets;
   for (int i = 0; i < local.count; ++i) {
     const Vec3 x = load3(local.x + 3 * i);
-    const Box reach = Box::around(x, reachOf(local.radius[i]));
+    const Box& reach = reach_[i];
     const bool here = cells_.intersects(reach);
     targets.clear();
     for (int k = 0; k < nb; ++k)
@@ -240,6 +246,7 @@ void CouplingMap::checkConservation(const CellExchange& cells) {
 void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells, Timers& timers) {
   {
     Timers::Scope t(timers, Phase::Exchange);
+    computeReach(local);
     if (size_ > 1) updateNeighbourhood(local);
     sortToRanks(local);
     receive();

@@ -84,6 +84,7 @@ class CouplingMap {
     bool centre = false;  // this rank holds its centre: it reports its fluid state
   };
 
+  void computeReach(const LocalParticles& local);
   void updateNeighbourhood(const LocalParticles& local);
   void sortToRanks(const LocalParticles& local);
   void receive();
@@ -114,6 +115,7 @@ class CouplingMap {
   std::vector<int> centreRank_;                 // per own particle: lowest rank holding its centre
   std::vector<char> multi_;                     // per own particle
   std::vector<char> got_;                       // per own particle: fluid records received
+  std::vector<Box> reach_;                      // per own particle: box its shares can reach
   std::vector<CellShare> shares_;
   long long inFluid_ = 0;
   double volumeInCells_ = 0.0;
