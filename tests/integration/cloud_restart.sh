@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Restart: a run stopped at its write time 0.05 s and resumed (Allrun --resume), and a
-# run killed with SIGKILL after 0.06 s and resumed from its last write, continue as if
+# run killed with SIGKILL just after that write and resumed from it, continue as if
 # they had not stopped: the same as the uninterrupted run (REF) to round-off (1e-12 m/s,
 # 1e-15 m: the DEM state is binary, the fields binary at 17 digits). On 2 ranks too.
 set -euo pipefail
@@ -15,13 +15,15 @@ cmp() { /usr/bin/python3 "$root/tests/integration/compare_runs.py" "$1" "$2" 1e-
 cmp "$ref/np1" "$out/stopped"
 
 # killed mid-run, resumed from the last write
+rm -rf "$out/killed"   # a restart file left from an earlier run would trigger the kill too early
 "$allrun" --smoke --out "$out/killed" > "$out/killed.log" 2>&1 &
 allrun_pid=$!
-series=$out/killed/series.csv
-for _ in $(seq 600); do
-  if [ -f "$series" ] && awk -F, '$1+0 >= 0.06 {found=1} END {exit !found}' "$series"; then break; fi
-  sleep 0.1
-done
+# Kill it just after its write at 0.05 s (about half-way): once the DEM restart file is
+# there and has stopped growing. (LIGGGHTS buffers series.csv, so that file cannot tell.)
+restart=$out/killed/run/CFD/demRestart/0.05.restart
+for _ in $(seq 1200); do [ -s "$restart" ] && break; sleep 0.05; done
+size=-1
+while [ -s "$restart" ] && [ "$(stat -c %s "$restart")" != "$size" ]; do size=$(stat -c %s "$restart"); sleep 0.2; done
 killed=0
 for p in $(pgrep -x soilFoam); do
   if [ "$(readlink "/proc/$p/cwd")" = "$out/killed/run/CFD" ]; then kill -9 "$p"; killed=1; fi
@@ -29,7 +31,7 @@ done
 wait "$allrun_pid" || true
 [ "$killed" = 1 ] || { echo "FAIL: the run finished before it could be killed"; exit 1; }
 grep -q "soilFoam did not finish" "$out/killed.log" || { echo "FAIL: the killed run was not reported"; exit 1; }
-echo "killed soilFoam after t = 0.06 s; latest write: $(ls "$out/killed/run/CFD/demRestart")"
+echo "killed soilFoam after its 0.05 s write; latest write: $(ls "$out/killed/run/CFD/demRestart")"
 "$allrun" --resume --end 0.1 --out "$out/killed"
 cmp "$ref/np1" "$out/killed"
 
