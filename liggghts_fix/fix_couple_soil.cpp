@@ -29,7 +29,7 @@ namespace {
 const char *const kUsage =
     "allowed keywords: every N (DEM steps per CFD step, integer >= 1, default 100), "
     "model A|B (default B), drag NAME (default difelice), buoyancy yes|no (default yes), "
-    "implicit yes|no (default yes)";
+    "implicit yes|no (default yes), continuity yes|no (default yes)";
 
 bool parse_yes_no(const char *value, bool &out) {
   if (strcmp(value, "yes") == 0) { out = true; return true; }
@@ -44,7 +44,7 @@ bool parse_yes_no(const char *value, bool &out) {
 FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), model_(soilcfd::Formulation::B), drag_name("difelice"),
-  buoyancy_(true), implicit_(true), rho_fluid(0.0), mu_fluid(0.0),
+  buoyancy_(true), implicit_(true), continuity_(true), rho_fluid(0.0), mu_fluid(0.0),
   fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0), have_last(false)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
@@ -73,6 +73,9 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(key, "buoyancy") == 0) {
       if (!parse_yes_no(value, buoyancy_))
         fail(std::string("buoyancy '") + value + "': allowed: yes, no");
+    } else if (strcmp(key, "continuity") == 0) {
+      if (!parse_yes_no(value, continuity_))
+        fail(std::string("continuity '") + value + "': allowed: yes, no");
     } else if (strcmp(key, "implicit") == 0) {
       if (!parse_yes_no(value, implicit_))
         fail(std::string("implicit '") + value + "': allowed: yes, no");
@@ -169,9 +172,16 @@ void FixCoupleSoil::post_force(int)
 
 void FixCoupleSoil::reset_accumulators()
 {
+  // The sub-cycle's mean drag is kept as the last one before the sums start again: how
+  // fast it changes tells the adaptive interval and the guards (coupling_rates.hpp).
   const int n = atom->nlocal;
-  for (int i = 0; i < n; i++)
-    for (int k = 0; k < DragRecord::size; k++) dragsum[i][k] = 0.0;
+  for (int i = 0; i < n; i++) {
+    double *acc = dragsum[i];
+    if (nsteps > 0)
+      for (int k = 0; k < 3; k++) acc[DragRecord::LastFx + k] = acc[DragRecord::Fx + k] / nsteps;
+    acc[DragRecord::Fx] = acc[DragRecord::Fy] = acc[DragRecord::Fz] = acc[DragRecord::Beta] = 0.0;
+    for (int k = 0; k < 3; k++) acc[DragRecord::StartVx + k] = atom->v[i][k];
+  }
   nsteps = 0;
 }
 
@@ -217,14 +227,23 @@ void FixCoupleSoil::apply(bool accumulate)
 
     const double n = s[FluidRecord::Porosity];
     const double d = 2.0 * radius[i];
-    const double ur[3] = {s[FluidRecord::Ux] - v[i][0], s[FluidRecord::Uy] - v[i][1],
-                          s[FluidRecord::Uz] - v[i][2]};
+    // Continuity correction: the fluid velocity seen over the sub-cycle answers the
+    // particle's own change of velocity since its start as the mixture's continuity
+    // n U + (1 - n) v = const requires, U* = U_n - a (v - v_n) with a = (1 - n)/n. Without
+    // it the grains of a packing, relaxing within tau_eff to the frozen U_n, hand the next
+    // fluid step -a times their velocity: for n < 0.5 that alternates and grows once the
+    // interval is several tau_eff (README, Stability). At a steady state v = v_n: no effect.
+    const double a = continuity_ ? (1.0 - n) / n : 0.0;
+    const double *v0 = &dragsum[i][DragRecord::StartVx];
+    double ur[3];
+    for (int k = 0; k < 3; k++)
+      ur[k] = s[FluidRecord::Ux + k] - a * (v[i][k] - v0[k]) - v[i][k];
     const double slip = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
     double beta = drag_->beta({d, rho_fluid, mu_fluid, n, slip}) * soilcfd::dragFactor(model_, n);
-    // Backward-Euler form of velocity Verlet's half-kick, v' = v + dt/(2m) beta (u - v'):
+    // Backward-Euler form of velocity Verlet's half-kick, v' = v + dt/(2m) beta (1+a) (u* - v'):
     // the same as explicit drag when beta dt/m << 1, and bounded (no overshoot of the fluid
     // velocity) for fine sand in a packing where m/beta is shorter than the sub-cycle.
-    if (implicit_) beta /= 1.0 + 0.5 * beta * dt / rmass[i];
+    if (implicit_) beta /= 1.0 + 0.5 * beta * (1.0 + a) * dt / rmass[i];
 
     const double fd[3] = {beta * ur[0], beta * ur[1], beta * ur[2]};
     f[i][0] += fd[0];
@@ -292,11 +311,19 @@ int FixCoupleSoil::unpack_exchange(int nlocal, double *buf)
   return FluidRecord::size + DragRecord::size;
 }
 
+// Restart chunk: the last step's fluid force (velocity Verlet's half-kick) and the last
+// sub-cycle's mean drag (the adaptive interval's force change), so a resumed run goes on
+// as the uninterrupted one would.
+namespace { const int kRestartSize = 1 + 3 + 3; }
+
 int FixCoupleSoil::pack_restart(int i, double *buf)
 {
-  buf[0] = 4;  // LAMMPS convention: the chunk's length first
+  buf[0] = kRestartSize;  // LAMMPS convention: the chunk's length first
   memcpy(buf + 1, fluidforce[i], sizeof(double) * 3);
-  return 4;
+  // What the next sub-cycle would keep as its last mean drag (reset_accumulators)
+  for (int k = 0; k < 3; k++)
+    buf[4 + k] = nsteps > 0 ? dragsum[i][DragRecord::Fx + k] / nsteps : dragsum[i][DragRecord::LastFx + k];
+  return kRestartSize;
 }
 
 void FixCoupleSoil::unpack_restart(int nlocal, int nth)
@@ -305,17 +332,18 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   memcpy(fluidforce[nlocal], &extra[nlocal][m + 1], sizeof(double) * 3);
+  memcpy(&dragsum[nlocal][DragRecord::LastFx], &extra[nlocal][m + 4], sizeof(double) * 3);
   have_last = true;
 }
 
 int FixCoupleSoil::size_restart(int)
 {
-  return 4;
+  return kRestartSize;
 }
 
 int FixCoupleSoil::maxsize_restart()
 {
-  return 4;
+  return kRestartSize;
 }
 
 double FixCoupleSoil::memory_usage()

@@ -19,6 +19,7 @@ FixStyle(couple/soil,FixCoupleSoil)
 #ifndef LMP_FIX_COUPLE_SOIL_H
 #define LMP_FIX_COUPLE_SOIL_H
 
+#include <cmath>
 #include <memory>
 #include <string>
 
@@ -53,6 +54,10 @@ class FixCoupleSoil : public Fix {
   void reset_accumulators();
   int every() const { return every_; }
   soilcfd::Formulation model() const { return model_; }
+  bool implicit_drag() const { return implicit_; }
+  double gravity_magnitude() const {
+    return sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
+  }
   const std::string &command() const { return command_; }
   double *fluid_data() { return fluid ? fluid[0] : nullptr; }
   const double *drag_data() const { return dragsum ? dragsum[0] : nullptr; }
@@ -69,6 +74,7 @@ class FixCoupleSoil : public Fix {
   std::string drag_name;
   bool buoyancy_;                     // add -rho_f V g (and -V grad p' in model A)
   bool implicit_;                     // backward-Euler half-kick factor on the drag
+  bool continuity_;                   // fluid velocity answers the particle's change (apply())
   std::string command_;
 
   double rho_fluid, mu_fluid;         // set by soilFoam from transportProperties

@@ -91,6 +91,8 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   int stepsPerCoupling() const override { return fix_->every(); }
   soilcfd::Formulation formulation() const override { return fix_->model(); }
   std::string fixCommand() const override { return fix_->command(); }
+  bool implicitDrag() const override { return fix_->implicit_drag(); }
+  double gravity() const override { return fix_->gravity_magnitude(); }
   void setFluidProperties(double rho, double mu) override { fix_->set_fluid_properties(rho, mu); }
   long long globalCount() const override { return static_cast<long long>(lmp_->atom->natoms); }
   double time() const override { return lmp_->update->get_cur_time(); }
@@ -128,6 +130,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
       p.x = atom->x[0];
       p.v = atom->v[0];
       p.radius = atom->radius;
+      p.mass = atom->rmass;
     }
     p.drag = fix_->drag_data();
     p.fluid = fix_->fluid_data();

@@ -34,6 +34,24 @@ set_entry() {
   VALUE="$value" KEY="$key" perl -0pi -e 's/^(\s*)\Q$ENV{KEY}\E(\s+)(\{[^}]*\}|[^;\n]*;)/$1$ENV{KEY}$2$ENV{VALUE}/m' "$file"
 }
 
+# set_adaptive CFD_DIR SPEC: adaptive coupling in constant/couplingProperties, SPEC being
+# MIN,MAX[,key=value...] (DEM steps per CFD step, then any adaptiveCoupling keyword, e.g.
+# 10,1000,forceChange=0.05); an empty SPEC leaves the interval fixed.
+set_adaptive() {
+  local cfd=$1 spec=$2
+  [ -n "$spec" ] || return 0
+  local IFS=, parts entries
+  read -r -a parts <<< "$spec"
+  [ "${#parts[@]}" -ge 2 ] || die "--adaptive '$spec': expected MIN,MAX[,key=value...]"
+  entries="minSteps ${parts[0]}; maxSteps ${parts[1]};"
+  local kv
+  for kv in "${parts[@]:2}"; do
+    [[ "$kv" == *=* ]] || die "--adaptive '$spec': '$kv' is not key=value"
+    entries="$entries ${kv%%=*} ${kv#*=};"
+  done
+  printf '\nadaptiveCoupling { %s }\n' "$entries" >> "$cfd/constant/couplingProperties"
+}
+
 # run_solver RUN_DIR NP [METHOD COEFFS]: blockMesh, (decomposePar with METHOD and its COEFFS,
 # default simple "{ n (1 1 NP); }",) soilFoam; logs in RUN_DIR/CFD.
 run_solver() {

@@ -18,7 +18,13 @@ namespace
 const Foam::wordList allowedKeywords
 ({
     "demScript", "voidFraction", "locate", "minPorosity", "ddtPorosity",
-    "quietDem", "demLog", "demVariables"
+    "quietDem", "demLog", "demVariables", "adaptiveCoupling"
+});
+
+const Foam::wordList adaptiveKeywords
+({
+    "minSteps", "maxSteps", "particleCourant", "fluidCourant", "forceChange",
+    "porosityChange", "pressureChange", "maxTauRatio", "growth", "events"
 });
 
 // A ConfigError from the adapter becomes OpenFOAM's one fatal message; the message
@@ -165,8 +171,20 @@ Foam::demCoupling::demCoupling
     ddtPorosity_(dict_.lookupOrDefault<Switch>("ddtPorosity", true)),
     inFluid_(0),
     clampedCells_(0),
-    steps_(0)
+    steps_(0),
+    lastSteps_(0),
+    nextSteps_(0),
+    demStepsRun_(0),
+    limit_(soilcfd::IntervalLimit::MaxSteps),
+    porosityChange_(0),
+    minCellSize_(gMin(cbrt(mesh.V().field()))),
+    meshBox_
+    {
+        {mesh.bounds().min().x(), mesh.bounds().min().y(), mesh.bounds().min().z()},
+        {mesh.bounds().max().x(), mesh.bounds().max().y(), mesh.bounds().max().z()}
+    }
 {
+    limitCount_.fill(0);
     checkKeywords();
     if (minPorosity_ <= 0 || minPorosity_ >= 1)
     {
@@ -237,11 +255,48 @@ Foam::demCoupling::demCoupling
                 "'every' DEM steps"
             );
         }
-        schedule.checkCfdTimeStep
+        soilcfd::AdaptiveSettings adaptive;
+        if (dict_.found("adaptiveCoupling"))
+        {
+            adaptive = readAdaptive();
+            events_ = dict_.subDict("adaptiveCoupling").lookupOrDefault<scalarList>
+            (
+                "events", scalarList()
+            );
+            Foam::sort(events_);
+            controller_.reset(new soilcfd::IntervalController(adaptive, dem_->timestep()));
+            // The first step: deltaT of controlDict (or of the restart time), which
+            // must be a whole number of DEM steps within the bounds.
+            const scalar ratio = mesh.time().deltaTValue()/dem_->timestep();
+            nextSteps_ = label(std::floor(ratio + 0.5));
+            if (mag(ratio - nextSteps_) > 1e-6*ratio || nextSteps_ < 1)
+            {
+                throw soilcfd::ConfigError
+                (
+                    "system/controlDict: deltaT = " + std::to_string(mesh.time().deltaTValue())
+                  + " s is not a whole number of DEM timesteps ("
+                  + std::to_string(dem_->timestep()) + " s)"
+                );
+            }
+        }
+        else
+        {
+            schedule.checkCfdTimeStep
+            (
+                mesh.time().deltaTValue(),
+                "system/controlDict: deltaT",
+                "'" + dem_->fixCommand() + "' with the DEM timestep"
+            );
+            nextSteps_ = dem_->stepsPerCoupling();
+        }
+        lastSteps_ = nextSteps_;
+        guards_.reset
         (
-            mesh.time().deltaTValue(),
-            "system/controlDict: deltaT",
-            "'" + dem_->fixCommand() + "' with the DEM timestep"
+            new soilcfd::StabilityGuards
+            (
+                soilcfd::GuardLimits(), dem_->timestep(), dem_->implicitDrag(),
+                bool(controller_), adaptive.minSteps
+            )
         );
 
         const soilcfd::PolyMesh view = meshView(mesh);
@@ -274,8 +329,14 @@ Foam::demCoupling::demCoupling
         Info<< "Coupling: " << dem_->fixCommand().c_str() << nl
             << "    model " << soilcfd::toString(dem_->formulation())
             << ", dt_DEM " << dem_->timestep()
-            << " s x " << dem_->stepsPerCoupling() << " steps = deltaT "
-            << schedule.couplingInterval() << " s" << nl
+            << " s x " << nextSteps_ << " steps = deltaT "
+            << nextSteps_*dem_->timestep() << " s";
+        if (controller_)
+        {
+            Info<< ", adaptive within " << adaptive.minSteps << " to "
+                << adaptive.maxSteps << " steps";
+        }
+        Info<< nl
             << "    void fraction "
             << dict_.lookupOrDefault<word>("voidFraction", "centre")
             << ", locate " << locator_->name()
@@ -320,10 +381,34 @@ void Foam::demCoupling::evolve
 {
     {
         soilcfd::Timers::Scope t(timers_, soilcfd::Phase::DEM);
-        dem_->run(dem_->stepsPerCoupling());
+        dem_->run(nextSteps_);
     }
+    lastSteps_ = nextSteps_;
+    demStepsRun_ += lastSteps_;
+    porosityBefore_ = n.primitiveField();
     mapToCells(n, &F, &K);
+    porosityChange_ = gMax(mag(n.primitiveField() - porosityBefore_));
     ++steps_;
+    if (clampedCells_ > 0)
+    {
+        WarningInFunction
+            << returnReduce(clampedCells_, sumOp<label>())
+            << " cells were fuller than minPorosity " << minPorosity_
+            << " at t = " << mesh_.time().timeName()
+            << "; n was set to the floor there. Larger cells or voidFraction divided"
+            << " avoid it." << endl;
+    }
+}
+
+
+void Foam::demCoupling::logStep
+(
+    const soilcfd::CouplingRates& r,
+    const volScalarField& n
+)
+{
+    const scalar nMin = gMin(n.primitiveField());
+    const scalar nMax = gMax(n.primitiveField());
     if (Pstream::master())
     {
         // What the exchange saw, against the DEM's own count: with a mesh that covers
@@ -339,21 +424,136 @@ void Foam::demCoupling::evolve
                    /("coupling_" + runTime.timeName(runTime.startTime().value()) + ".csv")
                 )
             );
-            couplingLog_() << "t,dem_particles,particles_in_fluid,particle_volume_in_cells" << nl;
+            couplingLog_()
+                << "t,steps,dem_particles,particles_in_fluid,particle_volume_in_cells,"
+                   "particle_courant,fluid_courant,force_change,porosity_change,pressure_change,tau_eff,"
+                   "entry_time,min_porosity,max_porosity,kinetic_energy,next_steps,limit" << nl;
         }
-        couplingLog_().precision(12);
-        couplingLog_() << mesh_.time().value() << ',' << label(dem_->globalCount()) << ','
-            << label(map_->particlesInFluid()) << ',' << map_->volumeInCells() << endl;
+        auto finite = [](scalar x) { return std::isfinite(x) ? x : -1.0; };
+        OFstream& os = couplingLog_();
+        os.precision(12);
+        os  << mesh_.time().value() << ',' << lastSteps_ << ','
+            << label(dem_->globalCount()) << ','
+            << label(map_->particlesInFluid()) << ',' << map_->volumeInCells() << ','
+            << r.particleCourant << ',' << r.fluidCourant << ',' << r.forceChange << ','
+            << r.porosityChange << ',' << r.pressureChange << ',' << finite(r.tauEff) << ',' << finite(r.entryTime) << ','
+            << nMin << ',' << nMax << ',' << r.kineticEnergy << ',' << nextSteps_ << ','
+            << (controller_ ? soilcfd::toString(limit_) : "fixed") << endl;
     }
-    if (clampedCells_ > 0)
+}
+
+
+soilcfd::AdaptiveSettings Foam::demCoupling::readAdaptive() const
+{
+    const word where("constant/couplingProperties: adaptiveCoupling");
+    const dictionary& d = dict_.subDict("adaptiveCoupling");
+    for (const word& key : d.toc())
     {
-        WarningInFunction
-            << returnReduce(clampedCells_, sumOp<label>())
-            << " cells were fuller than minPorosity " << minPorosity_
-            << " at t = " << mesh_.time().timeName()
-            << "; n was set to the floor there. Larger cells or voidFraction divided"
-            << " avoid it." << endl;
+        if (!adaptiveKeywords.found(key))
+        {
+            std::string allowed;
+            for (const word& k : adaptiveKeywords) allowed += (allowed.empty() ? "" : ", ") + k;
+            fatal(where + ": unknown keyword '" + key + "'; allowed: " + allowed);
+        }
     }
+    soilcfd::AdaptiveSettings a;
+    a.minSteps = d.lookupOrDefault<label>("minSteps", a.minSteps);
+    a.maxSteps = d.lookupOrDefault<label>("maxSteps", a.maxSteps);
+    a.particleCourant = d.lookupOrDefault<scalar>("particleCourant", a.particleCourant);
+    a.fluidCourant = d.lookupOrDefault<scalar>("fluidCourant", a.fluidCourant);
+    a.forceChange = d.lookupOrDefault<scalar>("forceChange", a.forceChange);
+    a.porosityChange = d.lookupOrDefault<scalar>("porosityChange", a.porosityChange);
+    a.pressureChange = d.lookupOrDefault<scalar>("pressureChange", a.pressureChange);
+    a.maxTauRatio = d.lookupOrDefault<scalar>("maxTauRatio", a.maxTauRatio);
+    a.growth = d.lookupOrDefault<scalar>("growth", a.growth);
+    a.validate(where);
+    return a;
+}
+
+
+Foam::label Foam::demCoupling::stepsToNextStop(const label steps) const
+{
+    // A CFD step must not pass endTime or a write time: it lands on them exactly.
+    const Time& rt = mesh_.time();
+    const scalar dt = dem_->timestep();
+    const scalar t = rt.value();
+    label n = steps;
+    auto cap = [&](const scalar tStop)
+    {
+        const label k = label(std::floor((tStop - t)/dt + 0.5));
+        if (k >= 1 && k < n) n = k;
+    };
+    cap(rt.endTime().value());
+    const word wc = rt.controlDict().get<word>("writeControl");
+    if (wc == "runTime" || wc == "adjustableRunTime")
+    {
+        const scalar wi = rt.controlDict().get<scalar>("writeInterval");
+        const scalar t0 = rt.startTime().value();
+        cap(t0 + (std::floor((t - t0)/wi + 1e-6) + 1)*wi);
+    }
+    return n;
+}
+
+
+void Foam::demCoupling::control
+(
+    Time& runTime,
+    const volVectorField& U,
+    const volScalarField& n,
+    const volScalarField& p
+)
+{
+    const scalar dt = dem_->timestep();
+    soilcfd::ParticleRateInputs in;
+    in.meshBox = meshBox_;
+    in.h = minCellSize_;
+    in.gravity = dem_->gravity();
+    in.rhoFluid = rho_;
+    in.interval = lastSteps_*dt;
+    soilcfd::CouplingRates r;
+    {
+        soilcfd::Timers::Scope t(timers_, soilcfd::Phase::Forces);
+        r = soilcfd::measureParticleRates(dem_->particles(), in, MPI_COMM_WORLD);
+        const scalarField h(cbrt(mesh_.V().field()));
+        r.fluidCourant = gMax(mag(U.primitiveField())/h)*in.interval;
+        r.porosityChange = porosityChange_;
+        if (pressureBefore_.size() == p.primitiveField().size())
+        {
+            // p is kinematic; its floor g h keeps a drained, hydrostatic state from
+            // looking fast (noise relative to nothing)
+            const scalar scale = max(gMax(mag(p.primitiveField())), dem_->gravity()*minCellSize_);
+            r.pressureChange = gMax(mag(p.primitiveField() - pressureBefore_))/max(scale, VSMALL);
+        }
+        pressureBefore_ = p.primitiveField();
+    }
+    for (const std::string& w : guards_->check(r, lastSteps_, runTime.value()))
+    {
+        WarningInFunction << w.c_str() << endl;
+    }
+    if (controller_)
+    {
+        soilcfd::IntervalChoice c = controller_->next(r, lastSteps_);
+        // Events: land on the next one; after one, start again from minSteps
+        const scalar t = runTime.value();
+        for (const scalar te : events_)
+        {
+            if (mag(te - t) < 0.5*dt)
+            {
+                c = {controller_->settings().minSteps, soilcfd::IntervalLimit::Event};
+            }
+            else if (te > t)
+            {
+                const label k = label(std::floor((te - t)/dt + 0.5));
+                if (k < c.steps) c = {max(k, label(1)), soilcfd::IntervalLimit::Event};
+                break;
+            }
+        }
+        nextSteps_ = stepsToNextStop(c.steps);
+        limit_ = c.limit;
+        ++limitCount_[label(limit_)];
+        runTime.setDeltaT(nextSteps_*dt, false);
+    }
+    logStep(r, n);
 }
 
 
@@ -421,8 +621,25 @@ void Foam::demCoupling::writeRestart()
 void Foam::demCoupling::finish(const scalar wallSeconds) const
 {
     // Ranks differ; the master's table is the one shown (its phases add up).
-    Info<< nl << "Coupled " << steps_ << " CFD steps x " << dem_->stepsPerCoupling()
-        << " DEM steps" << nl << timers_.breakdown(wallSeconds).c_str() << endl;
+    const scalar demSteps = scalar(demStepsRun_);
+    Info<< nl << "Coupled " << steps_ << " CFD steps, "
+        << (steps_ ? demSteps/steps_ : 0) << " DEM steps each on average"
+        << (controller_ ? " (adaptive)" : "") << nl;
+    if (controller_)
+    {
+        Info<< "    interval set by:";
+        for (label k = 0; k < label(soilcfd::IntervalLimit::Count); ++k)
+        {
+            if (limitCount_[k])
+            {
+                Info<< ' ' << soilcfd::toString(soilcfd::IntervalLimit(k)) << ' '
+                    << limitCount_[k];
+            }
+        }
+        Info<< nl;
+    }
+    Info<< guards_->summary().c_str()
+        << timers_.breakdown(wallSeconds).c_str() << endl;
     // Peak resident memory of each rank (both codes and the exchange): it must depend on
     // the rank's own particles and cells, not on the global count.
     struct rusage usage;

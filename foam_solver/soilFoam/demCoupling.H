@@ -16,6 +16,8 @@ Description
         quietDem      on;                // DEM screen output of runs to log only
         demLog        "log.liggghts";
         demVariables  { name value; }    // passed to LIGGGHTS as -var name value
+        adaptiveCoupling { minSteps 10; maxSteps 1000; ... }  // optional: the
+                                         // interval from the measured rates (README)
 
     Restart: at every write time the DEM state goes to demRestart/<time>.restart
     in the case; a run started from a later time (startFrom latestTime) passes
@@ -32,9 +34,13 @@ SourceFiles
 
 #include "fvCFD.H"
 
+#include <array>
 #include <memory>
 
 #include "soilcfd/coupling_map.hpp"
+#include "soilcfd/coupling_rates.hpp"
+#include "soilcfd/interval_controller.hpp"
+#include "soilcfd/stability_guards.hpp"
 #include "soilcfd/dem_engine.hpp"
 #include "soilcfd/locate.hpp"
 #include "soilcfd/timers.hpp"
@@ -65,6 +71,21 @@ class demCoupling
         label steps_;
         autoPtr<OFstream> couplingLog_;   // coupling.csv: one row per CFD step (master)
 
+        // Interval control: fixed ('every') or adaptive, and the guards
+        std::unique_ptr<soilcfd::IntervalController> controller_;
+        std::unique_ptr<soilcfd::StabilityGuards> guards_;
+        label lastSteps_;                 // DEM steps of the sub-cycle just run
+        label nextSteps_;                 // and of the next one
+        label demStepsRun_;               // by this run, over all sub-cycles
+        soilcfd::IntervalLimit limit_;    // what set nextSteps_
+        scalarField porosityBefore_;      // n before the last mapping
+        scalarField pressureBefore_;      // p of the step before
+        scalarList events_;               // times the script changes the loading
+        scalar porosityChange_;
+        scalar minCellSize_;              // smallest cube root of a cell volume [m]
+        soilcfd::Box meshBox_;            // whole mesh
+        std::array<label, label(soilcfd::IntervalLimit::Count)> limitCount_;
+
 
     // Private Member Functions
 
@@ -79,6 +100,15 @@ class demCoupling
 
         //- Particles -> cells: porosity, drag force density, K
         void mapToCells(volScalarField& n, volVectorField* F, volScalarField* K);
+
+        //- adaptiveCoupling settings from the dictionary (checked)
+        soilcfd::AdaptiveSettings readAdaptive() const;
+
+        //- Largest step count that does not pass the next write time or endTime
+        label stepsToNextStop(const label steps) const;
+
+        //- One row of coupling_<start>.csv
+        void logStep(const soilcfd::CouplingRates& r, const volScalarField& n);
 
 
 public:
@@ -110,6 +140,16 @@ public:
         //- Cells -> particles: fluid state frozen for the next sub-cycle
         void sampleFluid
         (
+            const volVectorField& U,
+            const volScalarField& n,
+            const volScalarField& p
+        );
+
+        //- After the fluid step: measure the rates, run the guards, log the step,
+        //  and (adaptive) set the next CFD time step to the chosen DEM steps x dt
+        void control
+        (
+            Time& runTime,
             const volVectorField& U,
             const volScalarField& n,
             const volScalarField& p

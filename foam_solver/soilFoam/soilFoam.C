@@ -77,6 +77,9 @@ int main(int argc, char *argv[])
         // 4. cells -> particles
         coupling.sampleFluid(U, porosity, p);
 
+        // 5. rates and guards; the next CFD step (adaptive coupling)
+        coupling.control(runTime, U, porosity, p);
+
         {
             soilcfd::Timers::Scope out(coupling.timers(), soilcfd::Phase::Output);
             // Fields first, then the DEM state: a time directory is a restart

@@ -144,9 +144,9 @@ TEST(CouplingMap, MomentumGivenToCellsEqualsMeanDragOnParticlesAndFluidIsSampled
   Vec3 expected{};
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) x[3 * i + k] = u(rng);
-    for (int k = 0; k < 4; ++k) drag[4 * i + k] = steps * std::abs(f(rng));
+    for (int k = 0; k < 4; ++k) drag[DragRecord::size * i + k] = steps * std::abs(f(rng));
     if (loc->locate(load3(&x[3 * i]), -1) >= 0)
-      expected = expected + (1.0 / steps) * load3(&drag[4 * i]);
+      expected = expected + (1.0 / steps) * load3(&drag[DragRecord::size * i]);
   }
   LocalParticles p;
   p.count = n; p.x = x.data(); p.v = v.data(); p.radius = r.data(); p.drag = drag.data();

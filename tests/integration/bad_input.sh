@@ -56,6 +56,12 @@ expect_error missing_entry \
 expect_error inconsistent_time_steps \
   "sed -i 's/^deltaT .*/deltaT 2e-3;/' system/controlDict" \
   "system/controlDict: deltaT = 0.002 s does not match" "100 DEM steps x 1e-05 s = 0.001 s" "every"
+expect_error adaptive_unknown_keyword \
+  "printf 'adaptiveCoupling { minSteps 10; maxSteps 1000; courant 0.5; }\n' >> constant/couplingProperties" \
+  "couplingProperties: adaptiveCoupling: unknown keyword 'courant'" "allowed: minSteps, maxSteps, particleCourant"
+expect_error adaptive_bounds \
+  "printf 'adaptiveCoupling { minSteps 100; maxSteps 10; }\n' >> constant/couplingProperties" \
+  "adaptiveCoupling: maxSteps must be an integer >= minSteps (100)"
 
 # Restarts: a later start time without its DEM state, and a script that does not read it.
 expect_error restart_without_dem_state \

@@ -17,9 +17,11 @@ struct FluidRecord {
 };
 
 // Per particle, what the fix accumulated over the sub-cycle: the sum over DEM steps of
-// the drag force it applied and of the drag coefficient beta.
+// the drag force it applied and of the drag coefficient beta; the mean drag of the
+// sub-cycle before (how fast the exchanged force changes: coupling_rates.hpp); and the
+// particle's velocity at the start of the sub-cycle (the fix's continuity correction).
 struct DragRecord {
-  enum : int { Fx, Fy, Fz, Beta, size };
+  enum : int { Fx, Fy, Fz, Beta, LastFx, LastFy, LastFz, StartVx, StartVy, StartVz, size };
 };
 
 struct LocalParticles {
@@ -27,6 +29,7 @@ struct LocalParticles {
   const double* x = nullptr;       // 3 per particle [m]
   const double* v = nullptr;       // 3 per particle [m/s]
   const double* radius = nullptr;  // 1 per particle [m]
+  const double* mass = nullptr;    // 1 per particle [kg]
   const double* drag = nullptr;    // DragRecord::size per particle
   double* fluid = nullptr;         // FluidRecord::size per particle
   int stepsAccumulated = 0;        // DEM steps summed into `drag`
@@ -39,6 +42,8 @@ class DemEngine {
   virtual int stepsPerCoupling() const = 0;     // the fix's `every`
   virtual Formulation formulation() const = 0;  // the fix's `model`
   virtual std::string fixCommand() const = 0;   // for messages: "fix cfd all couple/soil ..."
+  virtual bool implicitDrag() const = 0;        // the fix's `implicit`
+  virtual double gravity() const = 0;           // |g| of the script's fix gravity [m/s^2], 0 if none
   // Fluid properties the per-step drag needs; set once by the CFD side.
   virtual void setFluidProperties(double rhoFluid, double mu) = 0;
   // Sets the DEM up for the coupled runs without advancing it; once, before the first

@@ -1,0 +1,55 @@
+#pragma once
+// Adaptive coupling: the number of DEM steps of the next sub-cycle (= the next CFD step),
+// chosen from how fast the coupled state changed over the last one (coupling_rates.hpp).
+//
+// Each criterion is a change per step with a limit. A change that grows with the interval
+// (Courant numbers, force and porosity change) gives the largest interval that keeps it at
+// its limit, extrapolated linearly from the last step; the entry time ends the interval
+// when the first particle outside the mesh reaches it (it feels the fluid from there, not
+// up to a whole interval later); tau_eff caps the interval at the range the stress suite
+// showed stable. Events (times at which the script changes the loading) are landed on,
+// and the interval after one starts again from minSteps. The interval grows by at most `growth` per step, shrinks at once, and
+// stays within [minSteps, maxSteps].
+#include <string>
+
+#include "soilcfd/coupling_rates.hpp"
+
+namespace soilcfd {
+
+struct AdaptiveSettings {
+  int minSteps = 10;
+  int maxSteps = 1000;
+  double particleCourant = 0.5;   // cells a particle may cross per coupling step
+  double fluidCourant = 0.5;
+  double forceChange = 0.1;       // change of a particle's mean fluid force, buoyant weights
+  double porosityChange = 0.005;  // change of a cell's porosity per coupling step
+  double pressureChange = 0.02;   // relative change of the pressure field per coupling step
+  double maxTauRatio = 100.0;     // interval / tau_eff
+  double growth = 1.5;            // largest factor from one interval to the next
+  // Throws ConfigError naming `where` and the keyword if a value is out of range.
+  void validate(const std::string& where) const;
+};
+
+// Which criterion set the interval (for the log).
+enum class IntervalLimit { MaxSteps, MinSteps, Growth, ParticleCourant, FluidCourant, ForceChange,
+                           PorosityChange, PressureChange, Entry, TauRatio, Event, Count };
+const char* toString(IntervalLimit l);
+
+struct IntervalChoice {
+  int steps;
+  IntervalLimit limit;
+};
+
+class IntervalController {
+ public:
+  IntervalController(const AdaptiveSettings& s, double dtDem) : s_(s), dt_(dtDem) {}
+  // Steps of the next sub-cycle after one of `lastSteps` steps measured `rates`.
+  IntervalChoice next(const CouplingRates& rates, int lastSteps) const;
+  const AdaptiveSettings& settings() const { return s_; }
+
+ private:
+  AdaptiveSettings s_;
+  double dt_;
+};
+
+}  // namespace soilcfd
