@@ -3,6 +3,7 @@
 #   liggghts_fix/  the LIGGGHTS fix `couple/soil` and the in-process DEM session
 #   foam_solver/   the OpenFOAM application soilFoam
 #   tests/         GoogleTest unit tests and coupled integration tests (CTest)
+#   bench/costs/   the adapter's cost per particle, without the hosts
 cmake_minimum_required(VERSION 3.18)
 project(soilcfd VERSION 0.1 LANGUAGES C CXX)
 
@@ -29,4 +30,5 @@ if(SOILCFD_WITH_HOSTS)
 endif()
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  add_subdirectory(bench/costs)
 endif()

@@ -56,9 +56,9 @@ consolidation() {  # consolidation EVERY CELL_HEIGHT DT VF IMPLICIT [ADAPTIVE]
 for e in 10 30 100 300 1000; do settling "$e" 6 1e-5 centre yes; done
 settling 100 6 1e-5 centre yes 10,1000
 settling 100 6 2e-5 centre yes 5,500
-for e in 25 50 100 200 400 1000; do consolidation "$e" 1.25 2.5e-6 hat yes; done
+for e in 25 50 100 200 300 400 1000; do consolidation "$e" 1.25 2.5e-6 hat yes; done
 consolidation 100 1.25 2.5e-6 hat yes 10,1000
-consolidation 100 1.25 2.5e-6 hat yes 10,2000
+consolidation 100 1.25 2.5e-6 hat yes 10,1000,pressureChange=0.04
 if [ "$quick" = 0 ]; then
   for e in 10 30 100 300 1000; do for c in 3 5 10; do settling "$e" "$c" 1e-5 centre yes; done; done
   for dt in 5e-6 2e-5; do settling 100 6 "$dt" centre yes; done

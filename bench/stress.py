@@ -2,7 +2,12 @@
 """Numerical stability stress suite (issue 6): each scene pushed past what it resolves.
 
     bench/stress.py            -> bench/results/stress.csv, stress.png (the map)
-    bench/stress.py --only A   scenarios whose name starts with A
+    bench/stress.py --only 'A|B'  runs whose "scenario: variant" starts with A or B (rows replaced)
+
+Smoke sizes (settling: 5 cm of water, 0.4 s; consolidation: 50 spheres, 0.2 s), about
+6 min. The viscosity variants (nu x10, x40) stand for finer sand (tau_eff ~ d^2/nu at the
+same contacts): their consolidation is 10-40x slower than the smoke's 0.2 s, so only their
+stability is a figure, not their error against Terzaghi.
 
 For each run: stable or not, from soilFoam's coupling log (coupling_*.csv, one row per CFD
 step) -- no NaN or infinity; no energy growth without a source (the particles' kinetic
@@ -34,24 +39,27 @@ RUNS = [
     ("density ratio", "1.05", S, ["--rho-p", "1050", "--end", "1.2"]),
     ("density ratio", "1.5", S, ["--rho-p", "1500", "--end", "0.6"]),
     ("density ratio", "2.65", S, ["--rho-p", "2650"]),
-    ("density ratio", "8", S, ["--rho-p", "8000"]),
-    ("fine sand packed", "dt_c/tau 2.6 (water)", C, []),
+    ("density ratio", "8", S, ["--rho-p", "8000", "--no-smoke", "--end", "0.5"]),
+    ("fine sand packed", "dt_c/tau 2.6 (water, every 100)", C, []),
+    ("fine sand packed", "dt_c/tau 26 (every 1000)", C, ["--every", "1000"]),
+    ("fine sand packed", "dt_c/tau 100 (every 4000)", C, ["--every", "4000"]),
     ("fine sand packed", "dt_c/tau 26 (nu x10)", C, ["--nu", "1e-5"]),
     ("fine sand packed", "dt_c/tau 100 (nu x40)", C, ["--nu", "4e-5"]),
+    ("fine sand packed", "dt_c/tau 100, continuity no", C, ["--nu", "4e-5", "--continuity", "no"]),
+    ("fine sand packed", "dt_c/tau 5, continuity no", C, ["--every", "200", "--continuity", "no"]),
     ("fine sand packed", "dt_c/tau 100, explicit", C, ["--nu", "4e-5", "--implicit", "no"]),
     ("fine sand packed", "dt_c/tau 260, explicit", C, ["--nu", "1e-4", "--implicit", "no"]),
     ("cells < 2 d", "1.5 d centre", S, ["--cell", "1.5"]),
     ("cells < 2 d", "1.5 d divided", S, ["--cell", "1.5", "--void-fraction", "divided"]),
     ("cells < 2 d", "1 d centre", S, ["--cell", "1"]),
     ("cells < 2 d", "1 d divided", S, ["--cell", "1", "--void-fraction", "divided"]),
-    ("fast water entry", "3.1 m/s", S, ["--drop", "0.5"]),
-    ("fast water entry", "6.3 m/s", S, ["--drop", "2.0"]),
-    ("fast water entry", "6.3 m/s adaptive", S, ["--drop", "2.0", "--adaptive", "10,1000"]),
-    ("cells crossed per step", "15 (every 1000, cells 2 d)", S, ["--drop", "0.5", "--every", "1000", "--cell", "2"]),
-    ("cells crossed per step", "same, adaptive", S, ["--drop", "0.5", "--cell", "2", "--adaptive", "10,1000"]),
+    ("fast water entry", "3.1 m/s", S, ["--drop", "0.5", "--no-smoke"]),
+    ("fast water entry", "6.3 m/s", S, ["--drop", "2.0", "--no-smoke"]),
+    ("fast water entry", "6.3 m/s adaptive", S, ["--drop", "2.0", "--no-smoke", "--adaptive", "10,1000"]),
+    ("cells crossed per step", "15 (every 1000, cells 2 d)", S, ["--drop", "0.5", "--no-smoke", "--every", "1000", "--cell", "2"]),
+    ("cells crossed per step", "same, adaptive", S, ["--drop", "0.5", "--no-smoke", "--cell", "2", "--adaptive", "10,1000"]),
     ("porosity near packing", "centre, cells 1 x 1 x 1.25 d", C, ["--void-fraction", "centre"]),
-    ("porosity near packing", "every 1000 (unstable coupling)", C, ["--every", "1000"]),
-    ("porosity near packing", "every 1000 adaptive", C, ["--every", "1000", "--adaptive", "10,1000"]),
+    ("porosity near packing", "divided, cells 1 x 1 x 1.25 d", C, ["--void-fraction", "divided"]),
 ]
 
 
@@ -96,6 +104,8 @@ def assess(case, res, log):
                                   zip([r for r in rows if float(r["tau_eff"]) > 0], tau)) if tau else float("nan")
     out["courant_max"] = max(float(r["particle_courant"]) for r in rows) if rows else float("nan")
     guards = sorted(set(re.findall(r"coupling guard: (.+?) over its limit", text)))
+    if "explicit drag is unstable" in text:
+        guards.append("explicit drag (fix)")
     out["guards"] = "; ".join(guards)
     out["clamped"] = "fuller than minPorosity" in text
     sfile = os.path.join(res, "summary.json")
@@ -114,15 +124,17 @@ def assess(case, res, log):
 
 
 def main():
-    only = sys.argv[sys.argv.index("--only") + 1] if "--only" in sys.argv else ""
+    only = sys.argv[sys.argv.index("--only") + 1].split("|") if "--only" in sys.argv else []
     os.makedirs(OUT, exist_ok=True)
     results = []
     for scen, var, case, opts in RUNS:
-        if not scen.startswith(only):
+        if only and not any(f"{scen}: {var}".startswith(o) for o in only):
             continue
         tag = re.sub(r"[^A-Za-z0-9]+", "_", f"{scen}_{var}").strip("_")
         res = os.path.join(OUT, tag)
-        cmd = [os.path.join(ROOT, "cases", case, "Allrun"), "--smoke", "--out", res] + opts
+        # a scene that needs the full geometry says --no-smoke
+        size = [] if "--no-smoke" in opts else ["--smoke"]
+        cmd = [os.path.join(ROOT, "cases", case, "Allrun")] + size + ["--out", res] + [o for o in opts if o != "--no-smoke"]
         t0 = time.time()
         with open(res + ".log", "w") as f:
             rc = subprocess.call(cmd, stdout=f, stderr=subprocess.STDOUT)
@@ -131,22 +143,41 @@ def main():
         log = os.path.join(res, sub, "log.soilFoam")
         r = {"scenario": scen, "variant": var, "case": case, "options": " ".join(opts), "exit": rc,
              "wall_s": round(wall, 1)}
-        if os.path.exists(log):
+        if os.path.exists(os.path.join(res, "parameters.json")) and os.path.exists(log):
             r.update(assess(case, res, log))
         else:
-            r.update({"stable": False, "error": "solver did not start", "guards": ""})
+            # the run stopped: say why (the solver's or LIGGGHTS' own message)
+            text = open(log).read() if os.path.exists(log) else open(res + ".log").read()
+            why = re.findall(r"ERROR: (?:fix \S+ all couple/soil[^:]*: )?(.+)", text)
+            rows = coupling_rows(res)
+            guards = sorted(set(re.findall(r"coupling guard at t = [0-9.e+-]+ s: (.+?) [0-9.e+-]+ >", text)))
+            if "explicit drag is unstable" in text:
+                guards.append("explicit drag (fix)")
+            if not why and "sigFpe" in text:
+                why = ["floating-point exception in the fluid solve (the particles had blown up)"]
+            r.update({"stable": False, "nan": None, "energy_ok": None, "porosity_ok": None, "steps": len(rows),
+                      "error": "stopped: " + (why[-1][:90] if why else "see " + res + ".log"),
+                      "guards": "; ".join(guards)})
         results.append(r)
         print(f"{scen:24s} {var:32s} {'stable' if r['stable'] else 'UNSTABLE':8s} {r['error']}"
               f"{'  guards: ' + r['guards'] if r.get('guards') else ''}", flush=True)
     keys = ["scenario", "variant", "case", "options", "stable", "exit", "nan", "energy_ok", "ke_max_over_bound",
             "porosity_ok", "porosity_min", "porosity_max", "dtc_over_tau_max", "courant_max", "clamped", "guards",
             "error", "steps", "wall_s"]
-    if not only:
-        with open(CSV, "w", newline="") as f:
-            w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
-            w.writeheader()
-            w.writerows(results)
-        plot(results)
+    if only and os.path.exists(CSV):
+        # re-ran some scenarios: keep the others' rows, in the suite's order
+        new = {(r["scenario"], r["variant"]): r for r in results}
+        old = {(r["scenario"], r["variant"]): r for r in csv.DictReader(open(CSV))}
+        for r in old.values():
+            for k in ("stable", "nan", "energy_ok", "porosity_ok", "clamped"):
+                r[k] = None if r.get(k) in ("", "None", None) else r[k] == "True"
+        results = [new.get((sc, va)) or old.get((sc, va)) for sc, va, _, _ in RUNS]
+        results = [r for r in results if r]
+    with open(CSV, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=keys, extrasaction="ignore")
+        w.writeheader()
+        w.writerows(results)
+    plot(results)
 
 
 def plot(results):
@@ -157,25 +188,26 @@ def plot(results):
     except ImportError:
         return
     cols = ["stable", "no NaN", "energy", "porosity", "guard spoke"]
-    fig, ax = plt.subplots(figsize=(12, 0.36 * len(results) + 1.2))
+    fig, ax = plt.subplots(figsize=(16, 0.36 * len(results) + 1.2))
     for i, r in enumerate(results):
         y = len(results) - 1 - i
-        cells = [r["stable"], not r.get("nan", True), r.get("energy_ok", False), r.get("porosity_ok", False)]
-        for j, ok in enumerate(cells):
-            ax.add_patch(plt.Rectangle((j, y), 0.95, 0.9, color="tab:green" if ok else "tab:red"))
+        nan = r.get("nan")
+        cells = [r["stable"], None if nan is None else not nan, r.get("energy_ok"), r.get("porosity_ok")]
+        for j, ok in enumerate(cells):  # None: the run stopped before it could be judged
+            ax.add_patch(plt.Rectangle((j, y), 0.95, 0.9, color="0.85" if ok is None else "tab:green" if ok else "tab:red"))
         ax.add_patch(plt.Rectangle((4, y), 0.95, 0.9, color="tab:orange" if r.get("guards") else "0.85"))
         ax.text(5.1, y + 0.45, f"{r['error']}   {('guards: ' + r['guards']) if r.get('guards') else ''}",
                 va="center", fontsize=7)
         ax.text(-0.1, y + 0.45, f"{r['scenario']}: {r['variant']}", va="center", ha="right", fontsize=7)
-    ax.set_xlim(-6.5, 16)
+    ax.set_xlim(-9.5, 24)
     ax.set_ylim(0, len(results))
     ax.set_xticks([j + 0.47 for j in range(len(cols))])
     ax.set_xticklabels(cols, fontsize=7, rotation=30)
     ax.set_yticks([])
     for s in ax.spines.values():
         s.set_visible(False)
-    ax.set_title("Stress suite: green = passed, red = failed, orange = a run-time guard warned; "
-                 "error against the analytical solution", fontsize=9)
+    ax.set_title("Stress suite: green = passed, red = failed, grey = stopped before it could be judged, "
+                 "orange = a run-time guard warned; error against the analytical solution", fontsize=9)
     fig.tight_layout()
     fig.savefig(PNG, dpi=120)
 

@@ -29,7 +29,7 @@ namespace {
 const char *const kUsage =
     "allowed keywords: every N (DEM steps per CFD step, integer >= 1, default 100), "
     "model A|B (default B), drag NAME (default difelice), buoyancy yes|no (default yes), "
-    "implicit yes|no (default yes), continuity yes|no (default yes)";
+    "implicit yes|no (default yes), continuity yes|no (default yes), slip_tol X (default 1e-3)";
 
 bool parse_yes_no(const char *value, bool &out) {
   if (strcmp(value, "yes") == 0) { out = true; return true; }
@@ -44,7 +44,7 @@ bool parse_yes_no(const char *value, bool &out) {
 FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), model_(soilcfd::Formulation::B), drag_name("difelice"),
-  buoyancy_(true), implicit_(true), continuity_(true), rho_fluid(0.0), mu_fluid(0.0),
+  buoyancy_(true), implicit_(true), continuity_(true), warned_explicit(false), slip_tol(1e-3), rho_fluid(0.0), mu_fluid(0.0),
   fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0), have_last(false)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
@@ -73,6 +73,11 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(key, "buoyancy") == 0) {
       if (!parse_yes_no(value, buoyancy_))
         fail(std::string("buoyancy '") + value + "': allowed: yes, no");
+    } else if (strcmp(key, "slip_tol") == 0) {
+      char *end = NULL;
+      slip_tol = strtod(value, &end);
+      if (*end != '\0' || !(slip_tol >= 0.0 && slip_tol < 0.1))
+        fail(std::string("slip_tol '") + value + "': expected a number in [0, 0.1) (relative slip change; 0 = every step)");
     } else if (strcmp(key, "continuity") == 0) {
       if (!parse_yes_no(value, continuity_))
         fail(std::string("continuity '") + value + "': allowed: yes, no");
@@ -180,9 +185,25 @@ void FixCoupleSoil::reset_accumulators()
     if (nsteps > 0)
       for (int k = 0; k < 3; k++) acc[DragRecord::LastFx + k] = acc[DragRecord::Fx + k] / nsteps;
     acc[DragRecord::Fx] = acc[DragRecord::Fy] = acc[DragRecord::Fz] = acc[DragRecord::Beta] = 0.0;
+    acc[DragRecord::CacheSlip] = 0.0;  // the porosity is new: evaluate the drag law again
     for (int k = 0; k < 3; k++) acc[DragRecord::StartVx + k] = atom->v[i][k];
   }
   nsteps = 0;
+}
+
+// Explicit drag is unstable once dt exceeds 2 m/beta (the particle response time): said
+// once, on the rank where it happens first, before the run goes bad.
+void FixCoupleSoil::warn_explicit(int i, double beta, double n)
+{
+  warned_explicit = true;
+  const double tau = atom->rmass[i] / beta;
+  char buf[512];
+  snprintf(buf, sizeof buf,
+           "explicit drag is unstable here: particle %ld at porosity %.3f has dt_DEM/tau_eff = %.3g > 2 "
+           "(tau_eff = m/beta = %.3g s). Remedy: implicit yes, or a DEM timestep of at most %.3g s",
+           static_cast<long>(atom->tag[i]), n, update->dt / tau, tau, tau);
+  fprintf(stderr, "WARNING: %s: %s\n", command_.c_str(), buf);
+  error->warning(FLERR, (command_ + ": " + buf).c_str());
 }
 
 void FixCoupleSoil::check_in_box(int i)
@@ -239,11 +260,23 @@ void FixCoupleSoil::apply(bool accumulate)
     for (int k = 0; k < 3; k++)
       ur[k] = s[FluidRecord::Ux + k] - a * (v[i][k] - v0[k]) - v[i][k];
     const double slip = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
-    double beta = drag_->beta({d, rho_fluid, mu_fluid, n, slip}) * soilcfd::dragFactor(model_, n);
+    // The drag law (for Di Felice a log, two exps and a pow: most of this fix's cost) is
+    // evaluated again only when the slip has changed by more than slip_tol since its last
+    // evaluation in this sub-cycle; beta then errs by less than slip_tol relative.
+    double *cache = &dragsum[i][DragRecord::CacheSlip];
+    double beta;
+    if (cache[0] > 0.0 && fabs(slip - cache[0]) <= slip_tol * cache[0]) {
+      beta = cache[1];
+    } else {
+      beta = drag_->beta({d, rho_fluid, mu_fluid, n, slip}) * soilcfd::dragFactor(model_, n);
+      cache[0] = slip;
+      cache[1] = beta;
+    }
     // Backward-Euler form of velocity Verlet's half-kick, v' = v + dt/(2m) beta (1+a) (u* - v'):
     // the same as explicit drag when beta dt/m << 1, and bounded (no overshoot of the fluid
     // velocity) for fine sand in a packing where m/beta is shorter than the sub-cycle.
     if (implicit_) beta /= 1.0 + 0.5 * beta * (1.0 + a) * dt / rmass[i];
+    else if (!warned_explicit && beta * (1.0 + a) * dt > 2.0 * rmass[i]) warn_explicit(i, beta * (1.0 + a), n);
 
     const double fd[3] = {beta * ur[0], beta * ur[1], beta * ur[2]};
     f[i][0] += fd[0];

@@ -66,6 +66,7 @@ class FixCoupleSoil : public Fix {
  private:
   void apply(bool accumulate);
   void check_in_box(int i);
+  void warn_explicit(int i, double beta, double n);
   [[noreturn]] void fail(const std::string &msg);
 
   int every_;                         // DEM steps per CFD step
@@ -75,6 +76,8 @@ class FixCoupleSoil : public Fix {
   bool buoyancy_;                     // add -rho_f V g (and -V grad p' in model A)
   bool implicit_;                     // backward-Euler half-kick factor on the drag
   bool continuity_;                   // fluid velocity answers the particle's change (apply())
+  bool warned_explicit;               // warn_explicit() said it already
+  double slip_tol;                    // drag law re-evaluated past this relative slip change
   std::string command_;
 
   double rho_fluid, mu_fluid;         // set by soilFoam from transportProperties

@@ -210,6 +210,7 @@ void CouplingMap::normalise() {
 }
 
 void CouplingMap::deposit(CellExchange& cells) {
+  deposited_ = 0.0;
   for (const Item& it : items_) {
     if (it.scale <= 0.0) continue;
     const double volume = sphereVolume(2.0 * it.radius);
@@ -217,6 +218,7 @@ void CouplingMap::deposit(CellExchange& cells) {
       const int c = shares_[k].cell;
       const double w = shares_[k].share * it.scale;
       cells.particleVolume[c] += w * volume;
+      deposited_ += w * volume;
       cells.force[c] = cells.force[c] + w * it.force;
       cells.beta[c] += w * it.beta;
     }
@@ -225,14 +227,15 @@ void CouplingMap::deposit(CellExchange& cells) {
 
 // Every particle in the fluid is counted once (by the rank holding its centre) and its
 // volume reaches the cells exactly once, whatever the ranks: checked every step.
-void CouplingMap::checkConservation(const CellExchange& cells) {
-  double sums[3] = {0.0, 0.0, 0.0};  // particles in fluid, their volume, volume in cells
+// The volume in the cells is summed as it is deposited, so that cells without particles
+// cost nothing here (bench/coupling_costs.sh, empty_cells).
+void CouplingMap::checkConservation() {
+  double sums[3] = {0.0, 0.0, deposited_};  // particles in fluid, their volume, volume in cells
   for (const Item& it : items_)
     if (it.centre && it.scale > 0.0) {
       sums[0] += 1.0;
       sums[1] += sphereVolume(2.0 * it.radius);
     }
-  for (double v : cells.particleVolume) sums[2] += v;
   if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm_);
   inFluid_ = std::llround(sums[0]);
   volumeInCells_ = sums[2];
@@ -271,7 +274,7 @@ void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells,
   {
     Timers::Scope t(timers, Phase::Forces);
     deposit(cells);
-    checkConservation(cells);
+    checkConservation();
   }
   traffic_.messages = exchange_.messagesSent();
   traffic_.doubles = exchange_.doublesSent();

@@ -121,7 +121,7 @@ def main():
     rms = math.sqrt(sum(x * x for x in diffs) / len(diffs)) / vt
     vmax = max(abs(x) for x in diffs) / vt
     v_entry_sim = interpolate(sim, t_entry)[1]
-    v_entry_ana = -math.sqrt(2 * p["g"] * (p["z_release"] - p["z_surface"]))
+    v_entry_ana = -math.sqrt(max(0.0, 2 * p["g"] * (p["z_release"] - p["z_surface"])))  # 0: released in the water
     bounce = max((v for t, z, v in sim if t > t_contact), default=0.0)
 
     summary = dict(p)

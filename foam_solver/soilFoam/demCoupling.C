@@ -177,6 +177,7 @@ Foam::demCoupling::demCoupling
     demStepsRun_(0),
     limit_(soilcfd::IntervalLimit::MaxSteps),
     porosityChange_(0),
+    pressurePeak_(0),
     minCellSize_(gMin(cbrt(mesh.V().field()))),
     meshBox_
     {
@@ -519,9 +520,13 @@ void Foam::demCoupling::control
         r.porosityChange = porosityChange_;
         if (pressureBefore_.size() == p.primitiveField().size())
         {
-            // p is kinematic; its floor g h keeps a drained, hydrostatic state from
-            // looking fast (noise relative to nothing)
-            const scalar scale = max(gMax(mag(p.primitiveField())), dem_->gravity()*minCellSize_);
+            // Relative to the field's size now, but not below a tenth of the largest it
+            // has been (a decayed excess pressure needs no relative accuracy: its error
+            // counts against the load that caused it) nor below g h (p is kinematic):
+            // a drained, hydrostatic state does not look fast.
+            const scalar now = gMax(mag(p.primitiveField()));
+            pressurePeak_ = max(pressurePeak_, now);
+            const scalar scale = max(max(now, 0.1*pressurePeak_), dem_->gravity()*minCellSize_);
             r.pressureChange = gMax(mag(p.primitiveField() - pressureBefore_))/max(scale, VSMALL);
         }
         pressureBefore_ = p.primitiveField();

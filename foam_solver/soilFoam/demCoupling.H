@@ -80,6 +80,7 @@ class demCoupling
         soilcfd::IntervalLimit limit_;    // what set nextSteps_
         scalarField porosityBefore_;      // n before the last mapping
         scalarField pressureBefore_;      // p of the step before
+        scalar pressurePeak_;             // largest max |p| so far
         scalarList events_;               // times the script changes the loading
         scalar porosityChange_;
         scalar minCellSize_;              // smallest cube root of a cell volume [m]

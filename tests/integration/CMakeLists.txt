@@ -61,3 +61,9 @@ set_tests_properties(cloud_parallel cloud_restart PROPERTIES ENVIRONMENT "SOILCF
 # Grains inserted and deleted mid-run on 1, 2, 4 ranks: never lost, never counted twice.
 add_test(NAME cloud_churn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cloud_churn.sh ${OUT}/cloud-churn)
 set_tests_properties(cloud_churn PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 1200)
+
+# Adaptive coupling: the settling sphere is caught at the water entry, within 1 % of the
+# analytical velocity in fewer than half the fixed interval's CFD steps; the entry-lag guard
+# speaks at every 300; adaptive consolidation meets issue 3's targets (adaptive_coupling.sh)
+add_test(NAME adaptive_coupling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_coupling.sh ${OUT}/adaptive)
+set_tests_properties(adaptive_coupling PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)

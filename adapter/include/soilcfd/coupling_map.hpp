@@ -90,7 +90,7 @@ class CouplingMap {
   void receive();
   void normalise();
   void deposit(CellExchange& cells);
-  void checkConservation(const CellExchange& cells);
+  void checkConservation();
   double reachOf(double radius) const { return model_.reach(radius, locator_) + 1e-12; }
 
   const CellLocator& locator_;
@@ -119,6 +119,7 @@ class CouplingMap {
   std::vector<CellShare> shares_;
   long long inFluid_ = 0;
   double volumeInCells_ = 0.0;
+  double deposited_ = 0.0;  // volume deposited in this rank's cells at the last step
   ExchangeTraffic traffic_;
 };
 

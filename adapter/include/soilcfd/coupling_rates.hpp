@@ -14,8 +14,9 @@
 //                      unseen (its depth inside the mesh box / speed)
 //   fluid Courant      max |U| dt_c / h              (set by the CFD side)
 //   porosity change    max |n_n - n_n-1| over cells  (set by the CFD side; drives dn/dt)
-//   pressure change    max |p_n - p_n-1| / max(max |p_n|, rho_f g h)   (set by the CFD side:
-//                      the time step of the fluid's own pore-pressure diffusion)
+//   pressure change    max |p_n - p_n-1| / max(max |p_n|, peak / 10, rho_f g h)  (set by the
+//                      CFD side: the time step of the fluid's own pore-pressure diffusion;
+//                      peak = the largest max |p| of the run so far)
 #include <mpi.h>
 
 #include <limits>

@@ -19,9 +19,10 @@ struct FluidRecord {
 // Per particle, what the fix accumulated over the sub-cycle: the sum over DEM steps of
 // the drag force it applied and of the drag coefficient beta; the mean drag of the
 // sub-cycle before (how fast the exchanged force changes: coupling_rates.hpp); and the
-// particle's velocity at the start of the sub-cycle (the fix's continuity correction).
+// particle's velocity at the start of the sub-cycle (the fix's continuity correction);
+// the slip and drag coefficient of the drag law's last evaluation (the fix's slip_tol).
 struct DragRecord {
-  enum : int { Fx, Fy, Fz, Beta, LastFx, LastFy, LastFz, StartVx, StartVy, StartVz, size };
+  enum : int { Fx, Fy, Fz, Beta, LastFx, LastFy, LastFz, StartVx, StartVy, StartVz, CacheSlip, CacheBeta, size };
 };
 
 struct LocalParticles {

@@ -1,0 +1,56 @@
+#!/usr/bin/env bash
+# Coupling overhead (issue 6): the cloud of 20736 grains (--nxy 36), 100 DEM steps per
+# CFD step, one rank. The coupled run (soilFoam) against
+#   DEM only: the same LIGGGHTS script and steps, standalone, without the fix couple/soil;
+#   CFD only: the fluid-solve phase of the coupled run's own breakdown (the same mesh,
+#             porosity and sources; the solve does not know where they came from).
+# overhead = coupled total / (DEM only + CFD only) - 1: the fix's per-step drag, locate,
+# void fraction, forces, exchange, the rates and everything between the two codes.
+#   bench/overhead.sh [--end T]   (default 0.02 s = 40 CFD steps, 4000 DEM steps)
+#   -> bench/results/overhead.csv
+set -euo pipefail
+here=$(cd "$(dirname "$0")" && pwd)
+root=$(cd "$here/.." && pwd)
+source "$root/tools/case-functions.sh"
+end=0.02
+[ "${1:-}" = --end ] && end=${2:?}
+out=$here/results/overhead
+rm -rf "$out"; mkdir -p "$out"
+"$root/cases/cloud/Allrun" --nxy 36 --end "$end" --out "$out/coupled" > "$out/coupled.log" 2>&1 \
+  || { tail "$out/coupled.log"; die "coupled run failed"; }
+cfd="$out/coupled/run/CFD"
+# the same script without the fix, run standalone for the same number of DEM steps
+script="$out/coupled/run/DEM/in.demonly"
+sed -e '/couple\/soil/d' "$out/coupled/run/DEM/in.cloud" > "$script"
+steps=$($PYTHON -c "import json; p = json.load(open('$out/coupled/parameters.json')); print(round($end / p['dt_dem']))")
+echo "run $steps" >> "$script"
+vars=$(foamDictionary -entry demVariables "$cfd/constant/couplingProperties" | $PYTHON -c "
+import re, sys
+body = sys.stdin.read()
+body = body[body.index('{') + 1:body.rindex('}')]
+print(' '.join('-var %s %s' % (k, v.strip().strip('\"')) for k, v in re.findall(r'(\w+)\s+([^;]+);', body)))")
+mkdir -p "$out/demonly"
+vars=${vars//$out\/coupled/$out\/demonly}
+start=$(date +%s.%N)
+(cd "$out/coupled/run/DEM" && liggghts -in "$script" -log "$out/demonly/log.liggghts" $vars -var restarted 0 -var restart_file none > "$out/demonly.log" 2>&1) \
+  || { tail "$out/demonly.log"; die "DEM-only run failed"; }
+dem_only=$($PYTHON -c "import time; print(round(time.time() - $start, 3))")
+$PYTHON - "$cfd/log.soilFoam" "$out/demonly/log.liggghts" "$dem_only" "$here/results/overhead.csv" <<'PY'
+import re, sys
+log, demlog, dem_wall, csv = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+text = open(log).read()
+ph = lambda name: float(re.search(r"^\s*" + re.escape(name) + r"\s+([0-9.]+) s", text, re.M).group(1))
+total, dem, cfd = ph("total"), ph("DEM (LIGGGHTS)"), ph("CFD (fluid solve)")
+coupling = sum(ph(n) for n in ("locate", "void fraction", "forces", "exchange"))
+loop = float(re.findall(r"Loop time of ([0-9.e+-]+)", open(demlog).read())[-1])
+steps = int(re.search(r"Coupled (\d+) CFD steps", text).group(1))
+grains = int(re.search(r"particles (\d+)", text).group(1))
+overhead = total / (loop + cfd) - 1
+row = dict(grains=grains, cfd_steps=steps, coupled_total_s=total, coupled_dem_s=dem, cfd_s=cfd,
+           coupling_phases_s=round(coupling, 4), dem_only_loop_s=loop, dem_only_wall_s=dem_wall,
+           fix_drag_in_dem_s=round(dem - loop, 4), overhead=round(overhead, 4))
+open(csv, "w").write(",".join(row) + "\n" + ",".join(str(v) for v in row.values()) + "\n")
+for k, v in row.items():
+    print(f"{k:22s} {v}")
+print(f"overhead: coupled {total:.2f} s against DEM only {loop:.2f} s + CFD only {cfd:.2f} s: {100 * overhead:+.1f} %")
+PY
