@@ -1,22 +1,26 @@
 #!/usr/bin/env bash
 # Coupling overhead (issue 6): the cloud of 20736 grains (--nxy 36), 100 DEM steps per
-# CFD step, one rank. The coupled run (soilFoam) against
+# CFD step, one rank, at n = 0.9 (no contacts) and n = 0.4764 (grains touching: a simple
+# cubic packing falling as a block, six contacts per grain). The coupled run against
 #   DEM only: the same LIGGGHTS script and steps, standalone, without the fix couple/soil;
 #   CFD only: the fluid-solve phase of the coupled run's own breakdown (the same mesh,
 #             porosity and sources; the solve does not know where they came from).
 # overhead = coupled total / (DEM only + CFD only) - 1: the fix's per-step drag, locate,
 # void fraction, forces, exchange, the rates and everything between the two codes.
 #   bench/overhead.sh [--end T]   (default 0.02 s = 40 CFD steps, 4000 DEM steps)
-#   -> bench/results/overhead.csv
+#   -> bench/results/overhead.csv (one row per porosity)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 source "$root/tools/case-functions.sh"
 end=0.02
 [ "${1:-}" = --end ] && end=${2:?}
-out=$here/results/overhead
+csvfile=$here/results/overhead.csv
+rm -f "$csvfile"
+for n in 0.9 0.4764; do
+out=$here/results/overhead/n$n
 rm -rf "$out"; mkdir -p "$out"
-"$root/cases/cloud/Allrun" --nxy 36 --end "$end" --out "$out/coupled" > "$out/coupled.log" 2>&1 \
+"$root/cases/cloud/Allrun" --nxy 36 --n "$n" --end "$end" --out "$out/coupled" > "$out/coupled.log" 2>&1 \
   || { tail "$out/coupled.log"; die "coupled run failed"; }
 cfd="$out/coupled/run/CFD"
 # the same script without the fix, run standalone for the same number of DEM steps
@@ -35,9 +39,9 @@ start=$(date +%s.%N)
 (cd "$out/coupled/run/DEM" && liggghts -in "$script" -log "$out/demonly/log.liggghts" $vars -var restarted 0 -var restart_file none > "$out/demonly.log" 2>&1) \
   || { tail "$out/demonly.log"; die "DEM-only run failed"; }
 dem_only=$($PYTHON -c "import time; print(round(time.time() - $start, 3))")
-$PYTHON - "$cfd/log.soilFoam" "$out/demonly/log.liggghts" "$dem_only" "$here/results/overhead.csv" <<'PY'
-import re, sys
-log, demlog, dem_wall, csv = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4]
+$PYTHON - "$cfd/log.soilFoam" "$out/demonly/log.liggghts" "$dem_only" "$csvfile" "$n" <<'PY'
+import os, re, sys
+log, demlog, dem_wall, csv, n = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4], float(sys.argv[5])
 text = open(log).read()
 ph = lambda name: float(re.search(r"^\s*" + re.escape(name) + r"\s+([0-9.]+) s", text, re.M).group(1))
 total, dem, cfd = ph("total"), ph("DEM (LIGGGHTS)"), ph("CFD (fluid solve)")
@@ -46,11 +50,16 @@ loop = float(re.findall(r"Loop time of ([0-9.e+-]+)", open(demlog).read())[-1])
 steps = int(re.search(r"Coupled (\d+) CFD steps", text).group(1))
 grains = int(re.search(r"particles (\d+)", text).group(1))
 overhead = total / (loop + cfd) - 1
-row = dict(grains=grains, cfd_steps=steps, coupled_total_s=total, coupled_dem_s=dem, cfd_s=cfd,
+row = dict(grains=grains, porosity=n, cfd_steps=steps, coupled_total_s=total, coupled_dem_s=dem, cfd_s=cfd,
            coupling_phases_s=round(coupling, 4), dem_only_loop_s=loop, dem_only_wall_s=dem_wall,
            fix_drag_in_dem_s=round(dem - loop, 4), overhead=round(overhead, 4))
-open(csv, "w").write(",".join(row) + "\n" + ",".join(str(v) for v in row.values()) + "\n")
+new = not os.path.exists(csv)
+with open(csv, "a") as f:
+    if new:
+        f.write(",".join(row) + "\n")
+    f.write(",".join(str(v) for v in row.values()) + "\n")
 for k, v in row.items():
     print(f"{k:22s} {v}")
 print(f"overhead: coupled {total:.2f} s against DEM only {loop:.2f} s + CFD only {cfd:.2f} s: {100 * overhead:+.1f} %")
 PY
+done
