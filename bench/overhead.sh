@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Coupling overhead (issue 6): the cloud of 20736 grains (--nxy 36), 100 DEM steps per
-# CFD step, one rank, at n = 0.9 (no contacts) and n = 0.4764 (grains touching: a simple
-# cubic packing falling as a block, six contacts per grain). The coupled run against
+# CFD step, one rank: the cloud at n = 0.9 (no contacts, falling), and the same lattice
+# with the grains touching (n = 0.4764, six contacts each) resting on the bottom (the same
+# mechanics with and without the fluid: a packing at rest). The coupled run against
 #   DEM only: the same LIGGGHTS script and steps, standalone, without the fix couple/soil;
 #   CFD only: the fluid-solve phase of the coupled run's own breakdown (the same mesh,
 #             porosity and sources; the solve does not know where they came from).
@@ -17,10 +18,11 @@ end=0.02
 [ "${1:-}" = --end ] && end=${2:?}
 csvfile=$here/results/overhead.csv
 rm -f "$csvfile"
-for n in 0.9 0.4764; do
+for scene in "0.9 23" "0.4764 0"; do
+read -r n k0 <<< "$scene"
 out=$here/results/overhead/n$n
 rm -rf "$out"; mkdir -p "$out"
-"$root/cases/cloud/Allrun" --nxy 36 --n "$n" --end "$end" --out "$out/coupled" > "$out/coupled.log" 2>&1 \
+"$root/cases/cloud/Allrun" --nxy 36 --n "$n" --k0 "$k0" --end "$end" --out "$out/coupled" > "$out/coupled.log" 2>&1 \
   || { tail "$out/coupled.log"; die "coupled run failed"; }
 cfd="$out/coupled/run/CFD"
 # the same script without the fix, run standalone for the same number of DEM steps

@@ -185,10 +185,29 @@ void FixCoupleSoil::reset_accumulators()
     if (nsteps > 0)
       for (int k = 0; k < 3; k++) acc[DragRecord::LastFx + k] = acc[DragRecord::Fx + k] / nsteps;
     acc[DragRecord::Fx] = acc[DragRecord::Fy] = acc[DragRecord::Fz] = acc[DragRecord::Beta] = 0.0;
-    acc[DragRecord::CacheSlip] = 0.0;  // the porosity is new: evaluate the drag law again
+    acc[DragRecord::CacheWindow] = 0.0;  // the porosity is new: evaluate the drag law again
     for (int k = 0; k < 3; k++) acc[DragRecord::StartVx + k] = atom->v[i][k];
   }
   nsteps = 0;
+}
+
+// The drag law (for Di Felice a log, two exps and a pow: most of this fix's cost) is
+// evaluated again only when the slip leaves a window around the slip of its last
+// evaluation in this sub-cycle. The window is slip_tol over the law's sensitivity
+// s = dln(beta)/dln(slip) there (measured with one more evaluation), so that beta errs by
+// about slip_tol at most: narrow where the drag is quadratic, wide in the Stokes regime
+// (s -> 0), where a packing's grains sit with a slip that jitters about zero. Slips below
+// that of Re = 1e-3 are measured as if at it; the window is at most half the slip.
+double FixCoupleSoil::slip_window(double d, double n, double slip, double beta) const
+{
+  if (slip_tol <= 0.0) return 0.0;
+  const double floor = 1e-3 * mu_fluid / (n * rho_fluid * d);
+  const double s1 = slip > floor ? slip : floor;
+  const double b1 = slip > floor ? beta : drag_->beta({d, rho_fluid, mu_fluid, n, s1});
+  const double b2 = drag_->beta({d, rho_fluid, mu_fluid, n, 1.01 * s1});
+  const double sensitivity = b1 > 0.0 ? fabs(log(b2 / b1)) / log(1.01) : 1.0;
+  const double w = sensitivity > 2.0 * slip_tol ? slip_tol / sensitivity : 0.5;
+  return w * s1;
 }
 
 // Explicit drag is unstable once dt exceeds 2 m/beta (the particle response time): said
@@ -260,17 +279,15 @@ void FixCoupleSoil::apply(bool accumulate)
     for (int k = 0; k < 3; k++)
       ur[k] = s[FluidRecord::Ux + k] - a * (v[i][k] - v0[k]) - v[i][k];
     const double slip = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
-    // The drag law (for Di Felice a log, two exps and a pow: most of this fix's cost) is
-    // evaluated again only when the slip has changed by more than slip_tol since its last
-    // evaluation in this sub-cycle; beta then errs by less than slip_tol relative.
     double *cache = &dragsum[i][DragRecord::CacheSlip];
     double beta;
-    if (cache[0] > 0.0 && fabs(slip - cache[0]) <= slip_tol * cache[0]) {
+    if (cache[2] > 0.0 && fabs(slip - cache[0]) <= cache[2]) {
       beta = cache[1];
     } else {
       beta = drag_->beta({d, rho_fluid, mu_fluid, n, slip}) * soilcfd::dragFactor(model_, n);
       cache[0] = slip;
       cache[1] = beta;
+      cache[2] = slip_window(d, n, slip, beta / soilcfd::dragFactor(model_, n));
     }
     // Backward-Euler form of velocity Verlet's half-kick, v' = v + dt/(2m) beta (1+a) (u* - v'):
     // the same as explicit drag when beta dt/m << 1, and bounded (no overshoot of the fluid

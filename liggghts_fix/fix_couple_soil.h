@@ -67,6 +67,7 @@ class FixCoupleSoil : public Fix {
   void apply(bool accumulate);
   void check_in_box(int i);
   void warn_explicit(int i, double beta, double n);
+  double slip_window(double d, double n, double slip, double beta) const;
   [[noreturn]] void fail(const std::string &msg);
 
   int every_;                         // DEM steps per CFD step

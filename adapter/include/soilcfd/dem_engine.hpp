@@ -20,9 +20,11 @@ struct FluidRecord {
 // the drag force it applied and of the drag coefficient beta; the mean drag of the
 // sub-cycle before (how fast the exchanged force changes: coupling_rates.hpp); and the
 // particle's velocity at the start of the sub-cycle (the fix's continuity correction);
-// the slip and drag coefficient of the drag law's last evaluation (the fix's slip_tol).
+// the slip, drag coefficient and slip window of the drag law's last evaluation (the fix's
+// slip_tol).
 struct DragRecord {
-  enum : int { Fx, Fy, Fz, Beta, LastFx, LastFy, LastFz, StartVx, StartVy, StartVz, CacheSlip, CacheBeta, size };
+  enum : int { Fx, Fy, Fz, Beta, LastFx, LastFy, LastFz, StartVx, StartVy, StartVz, CacheSlip, CacheBeta,
+               CacheWindow, size };
 };
 
 struct LocalParticles {
