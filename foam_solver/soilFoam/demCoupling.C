@@ -178,7 +178,8 @@ Foam::demCoupling::demCoupling
     limit_(soilcfd::IntervalLimit::MaxSteps),
     porosityChange_(0),
     pressurePeak_(0),
-    minCellSize_(gMin(cbrt(mesh.V().field()))),
+    cellSize_(cbrt(mesh.V().field())),
+    minCellSize_(gMin(cellSize_)),
     meshBox_
     {
         {mesh.bounds().min().x(), mesh.bounds().min().y(), mesh.bounds().min().z()},
@@ -515,8 +516,7 @@ void Foam::demCoupling::control
     {
         soilcfd::Timers::Scope t(timers_, soilcfd::Phase::Forces);
         r = soilcfd::measureParticleRates(dem_->particles(), in, MPI_COMM_WORLD);
-        const scalarField h(cbrt(mesh_.V().field()));
-        r.fluidCourant = gMax(mag(U.primitiveField())/h)*in.interval;
+        r.fluidCourant = gMax(mag(U.primitiveField())/cellSize_)*in.interval;
         r.porosityChange = porosityChange_;
         if (pressureBefore_.size() == p.primitiveField().size())
         {

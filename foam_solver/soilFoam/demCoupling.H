@@ -83,7 +83,8 @@ class demCoupling
         scalar pressurePeak_;             // largest max |p| so far
         scalarList events_;               // times the script changes the loading
         scalar porosityChange_;
-        scalar minCellSize_;              // smallest cube root of a cell volume [m]
+        scalarField cellSize_;            // cube root of each cell's volume [m]
+        scalar minCellSize_;              // the smallest of them
         soilcfd::Box meshBox_;            // whole mesh
         std::array<label, label(soilcfd::IntervalLimit::Count)> limitCount_;
 
