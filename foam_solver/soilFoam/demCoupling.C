@@ -8,6 +8,8 @@
 #include "soilcfd/errors.hpp"
 #include "soilcfd/subcycle.hpp"
 
+#include "IFstream.H"
+
 #include <sys/resource.h>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -241,6 +243,12 @@ Foam::demCoupling::demCoupling
         if (resumed)
         {
             checkResumed(restart);
+            const fileName state(restart.lessExt() + ".coupling");
+            if (isFile(state))
+            {
+                IFstream is(state);
+                pressurePeak_ = dictionary(is).lookupOrDefault<scalar>("pressurePeak", 0.0);
+            }
             Info<< "Coupling: resumed at t = " << mesh.time().timeName()
                 << " from " << restart << nl;
         }
@@ -371,6 +379,9 @@ void Foam::demCoupling::initialise
     }
     mapToCells(n, nullptr, nullptr);
     sampleFluid(U, n, p);
+    // The adaptive interval's pressure change compares with the field of the step before:
+    // at a restart that is the field read, as the uninterrupted run had it.
+    pressureBefore_ = p.primitiveField();
 }
 
 
@@ -620,6 +631,13 @@ void Foam::demCoupling::writeRestart()
         mkDir(file.path());
     }
     dem_->writeRestart(file);
+    if (Pstream::master())
+    {
+        // What the adaptive interval remembers beyond the fields: the pressure's peak
+        OFstream os(file.lessExt() + ".coupling");
+        os.precision(17);
+        os  << "pressurePeak " << pressurePeak_ << ';' << nl;
+    }
 }
 
 
