@@ -177,6 +177,7 @@ Foam::demCoupling::demCoupling
     lastSteps_(0),
     nextSteps_(0),
     demStepsRun_(0),
+    resumedSteps_(0),
     limit_(soilcfd::IntervalLimit::MaxSteps),
     porosityChange_(0),
     pressurePeak_(0),
@@ -247,7 +248,9 @@ Foam::demCoupling::demCoupling
             if (isFile(state))
             {
                 IFstream is(state);
-                pressurePeak_ = dictionary(is).lookupOrDefault<scalar>("pressurePeak", 0.0);
+                const dictionary d(is);
+                pressurePeak_ = d.lookupOrDefault<scalar>("pressurePeak", 0.0);
+                resumedSteps_ = d.lookupOrDefault<label>("nextSteps", 0);
             }
             Info<< "Coupling: resumed at t = " << mesh.time().timeName()
                 << " from " << restart << nl;
@@ -298,6 +301,12 @@ Foam::demCoupling::demCoupling
                 "'" + dem_->fixCommand() + "' with the DEM timestep"
             );
             nextSteps_ = dem_->stepsPerCoupling();
+        }
+        if (controller_ && resumedSteps_ > 0)
+        {
+            // The interval chosen at the restart time (soilFoam starts from controlDict's
+            // deltaT otherwise): setFirstTimeStep() hands it to the Time
+            nextSteps_ = resumedSteps_;
         }
         lastSteps_ = nextSteps_;
         guards_.reset
@@ -362,6 +371,15 @@ Foam::demCoupling::demCoupling
 
 Foam::demCoupling::~demCoupling()
 {}
+
+
+void Foam::demCoupling::setFirstTimeStep(Time& runTime) const
+{
+    if (controller_)
+    {
+        runTime.setDeltaT(nextSteps_*dem_->timestep(), false);
+    }
+}
 
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
@@ -636,7 +654,8 @@ void Foam::demCoupling::writeRestart()
         // What the adaptive interval remembers beyond the fields: the pressure's peak
         OFstream os(file.lessExt() + ".coupling");
         os.precision(17);
-        os  << "pressurePeak " << pressurePeak_ << ';' << nl;
+        os  << "pressurePeak " << pressurePeak_ << ';' << nl
+            << "nextSteps " << nextSteps_ << ';' << nl;
     }
 }
 

@@ -77,6 +77,7 @@ class demCoupling
         label lastSteps_;                 // DEM steps of the sub-cycle just run
         label nextSteps_;                 // and of the next one
         label demStepsRun_;               // by this run, over all sub-cycles
+        label resumedSteps_;              // interval chosen at the restart time (0: none)
         soilcfd::IntervalLimit limit_;    // what set nextSteps_
         scalarField porosityBefore_;      // n before the last mapping
         scalarField pressureBefore_;      // p of the step before
@@ -135,6 +136,10 @@ public:
             const volVectorField& U,
             const volScalarField& p
         );
+
+        //- Adaptive coupling: the first CFD step is the interval the controller had
+        //  chosen (on a restart, the one chosen at the restart time)
+        void setFirstTimeStep(Time& runTime) const;
 
         //- One DEM sub-cycle, then particles -> cells
         void evolve(volScalarField& n, volVectorField& F, volScalarField& K);

@@ -51,6 +51,7 @@ int main(int argc, char *argv[])
     pimpleControl pimple(mesh);
 
     #include "createFields.H"
+    coupling.setFirstTimeStep(runTime);
 
     Info<< "\nStarting time loop\n" << endl;
 

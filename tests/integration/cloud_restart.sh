@@ -2,7 +2,8 @@
 # Restart: a run stopped at its write time 0.05 s and resumed (Allrun --resume), and a
 # run killed with SIGKILL just after that write and resumed from it, continue as if
 # they had not stopped: the same as the uninterrupted run (REF) to round-off (1e-12 m/s,
-# 1e-15 m: the DEM state is binary, the fields binary at 17 digits). On 2 ranks too.
+# 1e-15 m: the DEM state is binary, the fields binary at 17 digits). On 2 ranks too, and
+# with adaptive coupling (against the uninterrupted adaptive run).
 set -euo pipefail
 out=$1; ref=$2   # ref: folder with np1/ and np2/ runs of the cloud smoke (cloud_parallel.sh)
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -39,3 +40,11 @@ cmp "$ref/np1" "$out/killed"
 "$allrun" --smoke -np 2 --end 0.05 --out "$out/stopped-np2" > /dev/null
 "$allrun" --resume --end 0.1 --out "$out/stopped-np2"
 cmp "$ref/np2" "$out/stopped-np2"
+
+# adaptive coupling: the interval chosen at the restart time, the pressure of the step
+# before and its peak carry over (demRestart/<t>.coupling), so the resumed run takes the
+# same intervals as the uninterrupted one
+"$allrun" --smoke --adaptive 10,1000 --out "$out/adaptive" > /dev/null
+"$allrun" --smoke --adaptive 10,1000 --end 0.05 --out "$out/adaptive-stopped" > /dev/null
+"$allrun" --resume --end 0.1 --out "$out/adaptive-stopped"
+cmp "$out/adaptive" "$out/adaptive-stopped"
