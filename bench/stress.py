@@ -75,10 +75,9 @@ def coupling_rows(run_dir):
 def energy_bound(case, p):
     """Work gravity (and the surcharge) can do on the particles, from parameters.json."""
     g = p.get("g", 9.81)
-    if case == S:
-        m = p["rho_p"] * math.pi * p["d"] ** 3 / 6
-        return m * g * p["z_release"] * (1 - 0 * p["rho_f"])
     m = p["rho_p"] * math.pi * p["d"] ** 3 / 6
+    if case == S:
+        return m * g * p["z_release"]
     height = p["N"] * p["d"] * 1.5
     return p["N"] * m * g * height + p["p0"] * p["A"] * height
 
@@ -99,9 +98,8 @@ def assess(case, res, log):
     nmax = max(float(r["max_porosity"]) for r in rows) if rows else float("nan")
     out["porosity_min"], out["porosity_max"] = nmin, nmax
     out["porosity_ok"] = 0 < nmin and nmax <= 1 + 1e-12
-    tau = [float(r["tau_eff"]) for r in rows if float(r["tau_eff"]) > 0]
-    out["dtc_over_tau_max"] = max(float(r["steps"]) * p["dt_dem"] / t for r, t in
-                                  zip([r for r in rows if float(r["tau_eff"]) > 0], tau)) if tau else float("nan")
+    ratios = [float(r["steps"]) * p["dt_dem"] / float(r["tau_eff"]) for r in rows if float(r["tau_eff"]) > 0]
+    out["dtc_over_tau_max"] = max(ratios) if ratios else float("nan")
     out["courant_max"] = max(float(r["particle_courant"]) for r in rows) if rows else float("nan")
     guards = sorted(set(re.findall(r"coupling guard: (.+?) over its limit", text)))
     if "explicit drag is unstable" in text:

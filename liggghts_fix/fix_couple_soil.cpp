@@ -200,6 +200,7 @@ void FixCoupleSoil::reset_accumulators()
 // that of Re = 1e-3 are measured as if at it; the window is at most half the slip.
 double FixCoupleSoil::slip_window(double d, double n, double slip, double beta) const
 {
+  // beta: the law's own value at this slip (without the formulation's factor)
   if (slip_tol <= 0.0) return 0.0;
   const double floor = 1e-3 * mu_fluid / (n * rho_fluid * d);
   const double s1 = slip > floor ? slip : floor;
@@ -284,10 +285,11 @@ void FixCoupleSoil::apply(bool accumulate)
     if (cache[2] > 0.0 && fabs(slip - cache[0]) <= cache[2]) {
       beta = cache[1];
     } else {
-      beta = drag_->beta({d, rho_fluid, mu_fluid, n, slip}) * soilcfd::dragFactor(model_, n);
+      const double law = drag_->beta({d, rho_fluid, mu_fluid, n, slip});
+      beta = law * soilcfd::dragFactor(model_, n);
       cache[0] = slip;
       cache[1] = beta;
-      cache[2] = slip_window(d, n, slip, beta / soilcfd::dragFactor(model_, n));
+      cache[2] = slip_window(d, n, slip, law);
     }
     // Backward-Euler form of velocity Verlet's half-kick, v' = v + dt/(2m) beta (1+a) (u* - v'):
     // the same as explicit drag when beta dt/m << 1, and bounded (no overshoot of the fluid

@@ -78,7 +78,7 @@ class FixCoupleSoil : public Fix {
   bool implicit_;                     // backward-Euler half-kick factor on the drag
   bool continuity_;                   // fluid velocity answers the particle's change (apply())
   bool warned_explicit;               // warn_explicit() said it already
-  double slip_tol;                    // drag law re-evaluated past this relative slip change
+  double slip_tol;                    // drag law re-evaluated once beta would change by this (slip_window())
   std::string command_;
 
   double rho_fluid, mu_fluid;         // set by soilFoam from transportProperties

@@ -74,19 +74,20 @@ void Foam::demCoupling::checkResumed(const fileName& restart) const
 }
 
 
-void Foam::demCoupling::checkKeywords() const
+void Foam::demCoupling::checkKeywords
+(
+    const dictionary& dict,
+    const wordList& allowed,
+    const std::string& where
+)
 {
-    for (const word& key : dict_.toc())
+    for (const word& key : dict.toc())
     {
-        if (!allowedKeywords.found(key))
+        if (!allowed.found(key))
         {
-            std::string allowed;
-            for (const word& k : allowedKeywords) allowed += (allowed.empty() ? "" : ", ") + k;
-            fatal
-            (
-                "constant/couplingProperties: unknown keyword '" + key
-              + "'; allowed: " + allowed
-            );
+            std::string list;
+            for (const word& k : allowed) list += (list.empty() ? "" : ", ") + k;
+            fatal(where + ": unknown keyword '" + key + "'; allowed: " + list);
         }
     }
 }
@@ -115,8 +116,10 @@ void Foam::demCoupling::mapToCells
     const scalarField& V = mesh_.V();
     scalarField& nI = n.primitiveFieldRef();
     clampedCells_ = 0;
+    scalar change = 0;
     forAll(nI, c)
     {
+        const scalar before = nI[c];
         nI[c] = 1.0 - cells_.particleVolume[c]/V[c];
         if (nI[c] < minPorosity_)
         {
@@ -125,7 +128,10 @@ void Foam::demCoupling::mapToCells
             nI[c] = minPorosity_;
             ++clampedCells_;
         }
+        change = max(change, mag(nI[c] - before));
     }
+    // What the adaptive interval and the guards see (the first mapping's is not used)
+    porosityChange_ = returnReduce(change, maxOp<scalar>());
     n.correctBoundaryConditions();
 
     if (F)
@@ -190,7 +196,7 @@ Foam::demCoupling::demCoupling
     }
 {
     limitCount_.fill(0);
-    checkKeywords();
+    checkKeywords(dict_, allowedKeywords, "constant/couplingProperties");
     if (minPorosity_ <= 0 || minPorosity_ >= 1)
     {
         fatal("constant/couplingProperties: minPorosity must be in (0, 1)");
@@ -416,9 +422,7 @@ void Foam::demCoupling::evolve
     }
     lastSteps_ = nextSteps_;
     demStepsRun_ += lastSteps_;
-    porosityBefore_ = n.primitiveField();
     mapToCells(n, &F, &K);
-    porosityChange_ = gMax(mag(n.primitiveField() - porosityBefore_));
     ++steps_;
     if (clampedCells_ > 0)
     {
@@ -478,15 +482,7 @@ soilcfd::AdaptiveSettings Foam::demCoupling::readAdaptive() const
 {
     const word where("constant/couplingProperties: adaptiveCoupling");
     const dictionary& d = dict_.subDict("adaptiveCoupling");
-    for (const word& key : d.toc())
-    {
-        if (!adaptiveKeywords.found(key))
-        {
-            std::string allowed;
-            for (const word& k : adaptiveKeywords) allowed += (allowed.empty() ? "" : ", ") + k;
-            fatal(where + ": unknown keyword '" + key + "'; allowed: " + allowed);
-        }
-    }
+    checkKeywords(d, adaptiveKeywords, where);
     soilcfd::AdaptiveSettings a;
     a.minSteps = d.lookupOrDefault<label>("minSteps", a.minSteps);
     a.maxSteps = d.lookupOrDefault<label>("maxSteps", a.maxSteps);

@@ -79,11 +79,10 @@ class demCoupling
         label demStepsRun_;               // by this run, over all sub-cycles
         label resumedSteps_;              // interval chosen at the restart time (0: none)
         soilcfd::IntervalLimit limit_;    // what set nextSteps_
-        scalarField porosityBefore_;      // n before the last mapping
         scalarField pressureBefore_;      // p of the step before
         scalar pressurePeak_;             // largest max |p| so far
         scalarList events_;               // times the script changes the loading
-        scalar porosityChange_;
+        scalar porosityChange_;           // largest |dn| of a cell in the last mapping
         scalarField cellSize_;            // cube root of each cell's volume [m]
         scalar minCellSize_;              // the smallest of them
         soilcfd::Box meshBox_;            // whole mesh
@@ -92,8 +91,14 @@ class demCoupling
 
     // Private Member Functions
 
-        //- Unknown keywords are typos: name them and list the allowed ones
-        void checkKeywords() const;
+        //- Unknown keywords of `dict` are typos: name them (in `where`) and list the
+        //  allowed ones
+        static void checkKeywords
+        (
+            const dictionary& dict,
+            const wordList& allowed,
+            const std::string& where
+        );
 
         //- Where the DEM state of time `timeName` is kept: demRestart/ in the case
         fileName restartFile(const word& timeName) const;
