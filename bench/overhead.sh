@@ -8,53 +8,72 @@
 #             porosity and sources; the solve does not know where they came from).
 # overhead = coupled total / (DEM only + CFD only) - 1: the fix's per-step drag, locate,
 # void fraction, forces, exchange, the rates and everything between the two codes.
-#   bench/overhead.sh [--end T]   (default 0.02 s = 40 CFD steps, 4000 DEM steps)
+# This machine's speed drifts by up to 2x over minutes (a shared virtual machine), so the
+# coupled and the DEM-only runs alternate, each R times, and the fastest of each counts.
+#   bench/overhead.sh [--end T] [--repeat R]   (defaults 0.02 s = 40 CFD steps, R = 3)
 #   -> bench/results/overhead.csv (one row per porosity)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 source "$root/tools/case-functions.sh"
-end=0.02
-[ "${1:-}" = --end ] && end=${2:?}
+end=0.02; repeat=3
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --end) end=${2:?--end needs a time in s}; shift ;;
+    --repeat) repeat=${2:?--repeat needs a count}; shift ;;
+    *) die "overhead.sh: unknown option '$1'; allowed: --end T, --repeat R" ;;
+  esac
+  shift
+done
 csvfile=$here/results/overhead.csv
 rm -f "$csvfile"
 for scene in "0.9 23" "0.4764 0"; do
 read -r n k0 <<< "$scene"
 out=$here/results/overhead/n$n
 rm -rf "$out"; mkdir -p "$out"
-"$root/cases/cloud/Allrun" --nxy 36 --n "$n" --k0 "$k0" --end "$end" --out "$out/coupled" > "$out/coupled.log" 2>&1 \
-  || { tail "$out/coupled.log"; die "coupled run failed"; }
-cfd="$out/coupled/run/CFD"
-# the same script without the fix, run standalone for the same number of DEM steps
-script="$out/coupled/run/DEM/in.demonly"
-sed -e '/couple\/soil/d' "$out/coupled/run/DEM/in.cloud" > "$script"
-steps=$($PYTHON -c "import json; p = json.load(open('$out/coupled/parameters.json')); print(round($end / p['dt_dem']))")
-echo "run $steps" >> "$script"
-vars=$(foamDictionary -entry demVariables "$cfd/constant/couplingProperties" | $PYTHON -c "
+for ((rep = 1; rep <= repeat; rep++)); do
+  run=$out/rep$rep
+  "$root/cases/cloud/Allrun" --nxy 36 --n "$n" --k0 "$k0" --end "$end" --out "$run/coupled" > "$run.coupled.log" 2>&1 \
+    || { tail "$run.coupled.log"; die "coupled run failed"; }
+  dem="$run/coupled/run/DEM"
+  # the same script without the fix, run standalone for the same number of DEM steps
+  script="$dem/in.demonly"
+  sed -e '/couple\/soil/d' "$dem/in.cloud" > "$script"
+  steps=$($PYTHON -c "import json; p = json.load(open('$run/coupled/parameters.json')); print(round($end / p['dt_dem']))")
+  echo "run $steps" >> "$script"
+  vars=$(foamDictionary -entry demVariables "$run/coupled/run/CFD/constant/couplingProperties" | $PYTHON -c "
 import re, sys
 body = sys.stdin.read()
 body = body[body.index('{') + 1:body.rindex('}')]
 print(' '.join('-var %s %s' % (k, v.strip().strip('\"')) for k, v in re.findall(r'(\w+)\s+([^;]+);', body)))")
-mkdir -p "$out/demonly"
-vars=${vars//$out\/coupled/$out\/demonly}
-start=$(date +%s.%N)
-(cd "$out/coupled/run/DEM" && liggghts -in "$script" -log "$out/demonly/log.liggghts" $vars -var restarted 0 -var restart_file none > "$out/demonly.log" 2>&1) \
-  || { tail "$out/demonly.log"; die "DEM-only run failed"; }
-dem_only=$($PYTHON -c "import time; print(round(time.time() - $start, 3))")
-$PYTHON - "$cfd/log.soilFoam" "$out/demonly/log.liggghts" "$dem_only" "$csvfile" "$n" <<'PY'
+  mkdir -p "$run/demonly"
+  vars=${vars//$run\/coupled/$run\/demonly}
+  (cd "$dem" && liggghts -in "$script" -log "$run/demonly/log.liggghts" $vars -var restarted 0 -var restart_file none > "$run.demonly.log" 2>&1) \
+    || { tail "$run.demonly.log"; die "DEM-only run failed"; }
+done
+$PYTHON - "$out" "$repeat" "$csvfile" "$n" <<'PY'
 import os, re, sys
-log, demlog, dem_wall, csv, n = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4], float(sys.argv[5])
-text = open(log).read()
-ph = lambda name: float(re.search(r"^\s*" + re.escape(name) + r"\s+([0-9.]+) s", text, re.M).group(1))
-total, dem, cfd = ph("total"), ph("DEM (LIGGGHTS)"), ph("CFD (fluid solve)")
-coupling = sum(ph(n) for n in ("locate", "void fraction", "forces", "exchange"))
-loop = float(re.findall(r"Loop time of ([0-9.e+-]+)", open(demlog).read())[-1])
-steps = int(re.search(r"Coupled (\d+) CFD steps", text).group(1))
-grains = int(re.search(r"particles (\d+)", text).group(1))
-overhead = total / (loop + cfd) - 1
-row = dict(grains=grains, porosity=n, cfd_steps=steps, coupled_total_s=total, coupled_dem_s=dem, cfd_s=cfd,
-           coupling_phases_s=round(coupling, 4), dem_only_loop_s=loop, dem_only_wall_s=dem_wall,
-           fix_drag_in_dem_s=round(dem - loop, 4), overhead=round(overhead, 4))
+out, repeat, csv, n = sys.argv[1], int(sys.argv[2]), sys.argv[3], float(sys.argv[4])
+runs = []
+for rep in range(1, repeat + 1):
+    text = open(f"{out}/rep{rep}/coupled/run/CFD/log.soilFoam").read()
+    ph = lambda name: float(re.search(r"^\s*" + re.escape(name) + r"\s+([0-9.]+) s", text, re.M).group(1))
+    loop = float(re.findall(r"Loop time of ([0-9.e+-]+)", open(f"{out}/rep{rep}/demonly/log.liggghts").read())[-1])
+    runs.append(dict(total=ph("total"), dem=ph("DEM (LIGGGHTS)"), cfd=ph("CFD (fluid solve)"),
+                     coupling=sum(ph(k) for k in ("locate", "void fraction", "forces", "exchange")),
+                     loop=loop, steps=int(re.search(r"Coupled (\d+) CFD steps", text).group(1)),
+                     grains=int(re.search(r"particles (\d+)", text).group(1)),
+                     share=float(re.search(r"drag law evaluated at ([0-9.]+) %", text).group(1))))
+best = min(runs, key=lambda r: r["total"])        # the fastest coupled run
+loop = min(r["loop"] for r in runs)               # the fastest DEM-only run
+spread = lambda xs: round(max(xs) / min(xs) - 1, 3)
+overhead = best["total"] / (loop + best["cfd"]) - 1
+row = dict(grains=best["grains"], porosity=n, cfd_steps=best["steps"], repeats=repeat,
+           coupled_total_s=best["total"], coupled_dem_s=best["dem"], cfd_s=best["cfd"],
+           coupling_phases_s=round(best["coupling"], 4), dem_only_loop_s=round(loop, 3),
+           fix_drag_in_dem_s=round(best["dem"] - loop, 4), drag_law_share_pct=best["share"],
+           coupled_spread=spread([r["total"] for r in runs]), dem_only_spread=spread([r["loop"] for r in runs]),
+           overhead=round(overhead, 4))
 new = not os.path.exists(csv)
 with open(csv, "a") as f:
     if new:
@@ -62,6 +81,7 @@ with open(csv, "a") as f:
     f.write(",".join(str(v) for v in row.values()) + "\n")
 for k, v in row.items():
     print(f"{k:22s} {v}")
-print(f"overhead: coupled {total:.2f} s against DEM only {loop:.2f} s + CFD only {cfd:.2f} s: {100 * overhead:+.1f} %")
+print(f"overhead: coupled {best['total']:.2f} s against DEM only {loop:.2f} s + CFD only {best['cfd']:.2f} s: "
+      f"{100 * overhead:+.1f} % (fastest of {repeat} each)")
 PY
 done

@@ -45,7 +45,7 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), model_(soilcfd::Formulation::B), drag_name("difelice"),
   buoyancy_(true), implicit_(true), continuity_(true), warned_explicit(false), slip_tol(1e-3), rho_fluid(0.0), mu_fluid(0.0),
-  fluid(NULL), dragsum(NULL), fluidforce(NULL), nsteps(0), have_last(false)
+  fluid(NULL), record(NULL), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false)
 {
   gravity[0] = gravity[1] = gravity[2] = 0.0;
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
@@ -115,8 +115,8 @@ FixCoupleSoil::~FixCoupleSoil()
   atom->delete_callback(id, 0);
   atom->delete_callback(id, 1);
   memory->destroy(fluid);
-  memory->destroy(dragsum);
-  memory->destroy(fluidforce);
+  memory->destroy(record);
+  memory->sfree(forcerows);
 }
 
 int FixCoupleSoil::setmask()
@@ -162,7 +162,7 @@ void FixCoupleSoil::setup(int)
   if (have_last) {
     double **f = atom->f;
     for (int i = 0; i < atom->nlocal; i++)
-      for (int k = 0; k < 3; k++) f[i][k] += fluidforce[i][k];
+      for (int k = 0; k < 3; k++) f[i][k] += record[i][DragRecord::ForceX + k];
     return;
   }
   apply(false);
@@ -170,45 +170,89 @@ void FixCoupleSoil::setup(int)
 
 void FixCoupleSoil::post_force(int)
 {
+  // Timed here, inside LIGGGHTS' step, so that the coupled run itself tells what its
+  // per-step drag costs (soilFoam's breakdown), at the same machine speed as the rest.
+  const double start = MPI_Wtime();
   apply(true);
+  stepseconds += MPI_Wtime() - start;
   ++nsteps;
   have_last = true;
 }
 
-void FixCoupleSoil::reset_accumulators()
+// The fluid state is new (the adapter has just written it): what stays fixed over the
+// sub-cycle is worked out here once, not at every DEM step. The sub-cycle's mean drag is
+// kept as the last one before the sums start again: how fast it changes tells the
+// adaptive interval and the guards (coupling_rates.hpp).
+void FixCoupleSoil::begin_subcycle()
 {
-  // The sub-cycle's mean drag is kept as the last one before the sums start again: how
-  // fast it changes tells the adaptive interval and the guards (coupling_rates.hpp).
   const int n = atom->nlocal;
+  double **v = atom->v;
   for (int i = 0; i < n; i++) {
-    double *acc = dragsum[i];
+    double *r = record[i];
+    const double *s = fluid[i];
     if (nsteps > 0)
-      for (int k = 0; k < 3; k++) acc[DragRecord::LastFx + k] = acc[DragRecord::Fx + k] / nsteps;
-    acc[DragRecord::Fx] = acc[DragRecord::Fy] = acc[DragRecord::Fz] = acc[DragRecord::Beta] = 0.0;
-    acc[DragRecord::CacheWindow] = 0.0;  // the porosity is new: evaluate the drag law again
-    for (int k = 0; k < 3; k++) acc[DragRecord::StartVx + k] = atom->v[i][k];
+      for (int k = 0; k < 3; k++) r[DragRecord::LastFx + k] = r[DragRecord::Fx + k] / nsteps;
+    r[DragRecord::Fx] = r[DragRecord::Fy] = r[DragRecord::Fz] = r[DragRecord::Beta] = 0.0;
+    r[DragRecord::CacheWindow] = -1.0;  // the porosity is new: evaluate the drag law again
+    if (s[FluidRecord::Cell] == 0.0) {  // not in the fluid: no force, no cost
+      r[DragRecord::Gain] = 0.0;
+      continue;
+    }
+    // Continuity correction: the fluid velocity seen over the sub-cycle answers the
+    // particle's own change of velocity since its start as the mixture's continuity
+    // n U + (1 - n) v = const requires, U* = U_n - a (v - v_n) with a = (1 - n)/n. Without
+    // it the grains of a packing, relaxing within tau_eff to the frozen U_n, hand the next
+    // fluid step -a times their velocity: for n < 0.5 that alternates and grows once the
+    // interval is several tau_eff (README, Stability). At a steady state v = v_n: no effect.
+    // The slip is then U* - v = W - Gain v with W = U_n + a v_n and Gain = 1 + a.
+    const double por = s[FluidRecord::Porosity];
+    const double a = continuity_ ? (1.0 - por) / por : 0.0;
+    r[DragRecord::Gain] = 1.0 + a;
+    const double vol = soilcfd::sphereVolume(2.0 * atom->radius[i]);
+    for (int k = 0; k < 3; k++) {
+      r[DragRecord::Wx + k] = s[FluidRecord::Ux + k] + a * v[i][k];
+      double fb = 0.0;
+      if (buoyancy_) {
+        fb = -rho_fluid * vol * gravity[k];
+        if (model_ == soilcfd::Formulation::A) fb -= vol * s[FluidRecord::GradPx + k];
+      }
+      r[DragRecord::Bx + k] = fb;
+    }
   }
   nsteps = 0;
 }
 
 // The drag law (for Di Felice a log, two exps and a pow: most of this fix's cost) is
-// evaluated again only when the slip leaves a window around the slip of its last
-// evaluation in this sub-cycle. The window is slip_tol over the law's sensitivity
-// s = dln(beta)/dln(slip) there (measured with one more evaluation), so that beta errs by
-// about slip_tol at most: narrow where the drag is quadratic, wide in the Stokes regime
-// (s -> 0), where a packing's grains sit with a slip that jitters about zero. Slips below
-// that of Re = 1e-3 are measured as if at it; the window is at most half the slip.
-double FixCoupleSoil::slip_window(double d, double n, double slip, double beta) const
+// evaluated again only when the slip leaves a window around the slip u of its last
+// evaluation in this sub-cycle. A slip change w moves beta by about beta s w / u, with
+// s = dln(beta)/dln(slip) the law's sensitivity, and the force beta u by beta s w (u + w) / u;
+// the window keeps that within slip_tol of the larger of the drag and the grain's weight in
+// the fluid. So where the drag carries the grain (settling, seepage) beta errs by about
+// slip_tol, and where it is small beside the weight (a packing's grains jittering about
+// zero slip, Stokes regime: s -> 0) the window is wide. Slips below that of Re = 1e-3 count
+// as that one; s is taken as the larger of its values at both ends of the window (it grows
+// with the slip in the Stokes regime), and a window never spans more than a 20 % change of
+// beta. A negative window: evaluate at every step; an infinite one: beta does not depend on
+// the slip.
+double FixCoupleSoil::slip_window(int i, double n, double slip, double beta) const
 {
-  // beta: the law's own value at this slip (without the formulation's factor)
-  if (slip_tol <= 0.0) return 0.0;
+  if (slip_tol <= 0.0) return -1.0;
+  const double d = 2.0 * atom->radius[i];
   const double floor = 1e-3 * mu_fluid / (n * rho_fluid * d);
-  const double s1 = slip > floor ? slip : floor;
-  const double b1 = slip > floor ? beta : drag_->beta({d, rho_fluid, mu_fluid, n, s1});
-  const double b2 = drag_->beta({d, rho_fluid, mu_fluid, n, 1.01 * s1});
-  const double sensitivity = b1 > 0.0 ? fabs(log(b2 / b1)) / log(1.01) : 1.0;
-  const double w = sensitivity > 2.0 * slip_tol ? slip_tol / sensitivity : 0.5;
-  return w * s1;
+  const double u = slip > floor ? slip : floor;
+  const double g = sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
+  const double weight = fabs(atom->rmass[i] - (buoyancy_ ? rho_fluid * soilcfd::sphereVolume(d) : 0.0)) * g;
+  const double allowed = slip_tol * fmax(beta * slip, weight);
+  auto window = [&](double s) {
+    if (!(s > 0.0)) return HUGE_VAL;
+    const double k = beta * s / u;  // force change per (slip change x slip)
+    const double w = 0.5 * (-slip + sqrt(slip * slip + 4.0 * allowed / k));
+    return fmin(w, 0.2 * u / s);
+  };
+  const double s0 = fabs(drag_->slope({d, rho_fluid, mu_fluid, n, u}));
+  const double w0 = window(s0);
+  if (w0 == HUGE_VAL) return w0;
+  return window(fmax(s0, fabs(drag_->slope({d, rho_fluid, mu_fluid, n, u + w0}))));
 }
 
 // Explicit drag is unstable once dt exceeds 2 m/beta (the particle response time): said
@@ -226,24 +270,18 @@ void FixCoupleSoil::warn_explicit(int i, double beta, double n)
   error->warning(FLERR, (command_ + ": " + buf).c_str());
 }
 
-void FixCoupleSoil::check_in_box(int i)
+void FixCoupleSoil::left_box(int i, int axis)
 {
-  const double *x = atom->x[i];
   const double *lo = domain->boxlo, *hi = domain->boxhi;
-  for (int d = 0; d < 3; d++) {
-    if (domain->periodicity[d]) continue;
-    if (x[d] < lo[d] || x[d] > hi[d]) {
-      char buf[512];
-      const char axis = "xyz"[d];
-      snprintf(buf, sizeof buf,
-               "particle %ld left the DEM domain at step %ld: %c = %g m, box %c from %g to %g m. "
-               "Keep it in with a wall (fix wall/gran) or enlarge the region of create_box",
-               static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), axis, x[d],
-               axis, lo[d], hi[d]);
-      if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
-      error->one(FLERR, (command_ + ": " + buf).c_str());
-    }
-  }
+  char buf[512];
+  const char name = "xyz"[axis];
+  snprintf(buf, sizeof buf,
+           "particle %ld left the DEM domain at step %ld: %c = %g m, box %c from %g to %g m. "
+           "Keep it in with a wall (fix wall/gran) or enlarge the region of create_box",
+           static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), name, atom->x[i][axis],
+           name, lo[axis], hi[axis]);
+  if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
+  error->one(FLERR, (command_ + ": " + buf).c_str());
 }
 
 /* ----------------------------------------------------------------------
@@ -252,75 +290,67 @@ void FixCoupleSoil::check_in_box(int i)
 
 void FixCoupleSoil::apply(bool accumulate)
 {
+  double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
-  double *radius = atom->radius;
-  double *rmass = atom->rmass;
   const int nlocal = atom->nlocal;
-  const double dt = update->dt;
-
-  for (int i = 0; i < nlocal; i++) {
-    check_in_box(i);
-    const double *s = fluid[i];
-    double *ff = fluidforce[i];
-    ff[0] = ff[1] = ff[2] = 0.0;
-    if (s[FluidRecord::Cell] == 0.0) continue;  // not in the fluid: no force, no cost
-
-    const double n = s[FluidRecord::Porosity];
-    const double d = 2.0 * radius[i];
-    // Continuity correction: the fluid velocity seen over the sub-cycle answers the
-    // particle's own change of velocity since its start as the mixture's continuity
-    // n U + (1 - n) v = const requires, U* = U_n - a (v - v_n) with a = (1 - n)/n. Without
-    // it the grains of a packing, relaxing within tau_eff to the frozen U_n, hand the next
-    // fluid step -a times their velocity: for n < 0.5 that alternates and grows once the
-    // interval is several tau_eff (README, Stability). At a steady state v = v_n: no effect.
-    const double a = continuity_ ? (1.0 - n) / n : 0.0;
-    const double *v0 = &dragsum[i][DragRecord::StartVx];
-    double ur[3];
-    for (int k = 0; k < 3; k++)
-      ur[k] = s[FluidRecord::Ux + k] - a * (v[i][k] - v0[k]) - v[i][k];
-    const double slip = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
-    double *cache = &dragsum[i][DragRecord::CacheSlip];
-    double beta;
-    if (cache[2] > 0.0 && fabs(slip - cache[0]) <= cache[2]) {
-      beta = cache[1];
-    } else {
-      const double law = drag_->beta({d, rho_fluid, mu_fluid, n, slip});
-      beta = law * soilcfd::dragFactor(model_, n);
-      cache[0] = slip;
-      cache[1] = beta;
-      cache[2] = slip_window(d, n, slip, law);
-    }
-    // Backward-Euler form of velocity Verlet's half-kick, v' = v + dt/(2m) beta (1+a) (u* - v'):
-    // the same as explicit drag when beta dt/m << 1, and bounded (no overshoot of the fluid
-    // velocity) for fine sand in a packing where m/beta is shorter than the sub-cycle.
-    if (implicit_) beta /= 1.0 + 0.5 * beta * (1.0 + a) * dt / rmass[i];
-    else if (!warned_explicit && beta * (1.0 + a) * dt > 2.0 * rmass[i]) warn_explicit(i, beta * (1.0 + a), n);
-
-    const double fd[3] = {beta * ur[0], beta * ur[1], beta * ur[2]};
-    f[i][0] += fd[0];
-    f[i][1] += fd[1];
-    f[i][2] += fd[2];
-    ff[0] = fd[0];
-    ff[1] = fd[1];
-    ff[2] = fd[2];
-    if (buoyancy_) {
-      const double vol = soilcfd::sphereVolume(d);
-      for (int k = 0; k < 3; k++) {
-        double fb = -rho_fluid * vol * gravity[k];
-        if (model_ == soilcfd::Formulation::A) fb -= vol * s[FluidRecord::GradPx + k];
-        f[i][k] += fb;
-        ff[k] += fb;
-      }
-    }
-    if (accumulate) {
-      double *acc = dragsum[i];
-      acc[DragRecord::Fx] += fd[0];
-      acc[DragRecord::Fy] += fd[1];
-      acc[DragRecord::Fz] += fd[2];
-      acc[DragRecord::Beta] += beta;
-    }
+  // LIGGGHTS drops a particle that leaves a fixed boundary at the next reneighbouring and
+  // only counts it as lost later; here it is named at once.
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; k++) {
+    const bool periodic = domain->periodicity[k];
+    lo[k] = periodic ? -HUGE_VAL : domain->boxlo[k];
+    hi[k] = periodic ? HUGE_VAL : domain->boxhi[k];
   }
+
+  long long coupled = 0;
+  for (int i = 0; i < nlocal; i++) {
+    const double *xi = x[i];
+    for (int k = 0; k < 3; k++)
+      if (!(xi[k] >= lo[k] && xi[k] <= hi[k])) left_box(i, k);
+    double *r = record[i];
+    const double gain = r[DragRecord::Gain];
+    if (gain == 0.0) {  // not in the fluid
+      r[DragRecord::ForceX] = r[DragRecord::ForceY] = r[DragRecord::ForceZ] = 0.0;
+      continue;
+    }
+    ++coupled;
+    double ur[3];
+    for (int k = 0; k < 3; k++) ur[k] = r[DragRecord::Wx + k] - gain * v[i][k];
+    const double slip = sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
+    if (!(fabs(slip - r[DragRecord::CacheSlip]) <= r[DragRecord::CacheWindow])) evaluate_drag(i, slip);
+    const double beta = r[DragRecord::CacheBeta];
+    for (int k = 0; k < 3; k++) {
+      const double fd = beta * ur[k];
+      const double total = fd + r[DragRecord::Bx + k];
+      f[i][k] += total;
+      r[DragRecord::ForceX + k] = total;
+      if (accumulate) r[DragRecord::Fx + k] += fd;
+    }
+    if (accumulate) r[DragRecord::Beta] += beta;
+  }
+  if (accumulate) grainsteps += coupled;
+}
+
+// The drag coefficient at this slip, as the DEM step uses it: the law's, times the
+// formulation's factor, in the backward-Euler form of velocity Verlet's half-kick,
+// v' = v + dt/(2m) beta Gain (u* - v'), which is the same as explicit drag when
+// beta dt/m << 1 and bounded (no overshoot of the fluid velocity) for fine sand in a
+// packing where m/beta is shorter than the sub-cycle. Kept with its slip window.
+void FixCoupleSoil::evaluate_drag(int i, double slip)
+{
+  double *r = record[i];
+  const double n = fluid[i][FluidRecord::Porosity];
+  const double d = 2.0 * atom->radius[i];
+  const double gain = r[DragRecord::Gain];
+  const double m = atom->rmass[i];
+  double beta = drag_->beta({d, rho_fluid, mu_fluid, n, slip}) * soilcfd::dragFactor(model_, n);
+  if (implicit_) beta /= 1.0 + 0.5 * beta * gain * update->dt / m;
+  else if (!warned_explicit && beta * gain * update->dt > 2.0 * m) warn_explicit(i, beta * gain, n);
+  r[DragRecord::CacheSlip] = slip;
+  r[DragRecord::CacheBeta] = beta;
+  r[DragRecord::CacheWindow] = slip_window(i, n, slip, beta);
+  ++evaluations;
 }
 
 /* ----------------------------------------------------------------------
@@ -330,36 +360,36 @@ void FixCoupleSoil::apply(bool accumulate)
 void FixCoupleSoil::grow_arrays(int nmax)
 {
   memory->grow(fluid, nmax, FluidRecord::size, "couple/soil:fluid");
-  memory->grow(dragsum, nmax, DragRecord::size, "couple/soil:dragsum");
-  memory->grow(fluidforce, nmax, 3, "couple/soil:fluidforce");
-  array_atom = fluidforce;
+  memory->grow(record, nmax, DragRecord::size, "couple/soil:record");
+  // The per-atom output is three columns of the record: rows of their own that point there
+  forcerows = static_cast<double **>(memory->srealloc(forcerows, sizeof(double *) * nmax, "couple/soil:forcerows"));
+  for (int i = 0; i < nmax; i++) forcerows[i] = &record[i][DragRecord::ForceX];
+  array_atom = forcerows;
 }
 
 void FixCoupleSoil::copy_arrays(int i, int j, int)
 {
   memcpy(fluid[j], fluid[i], sizeof(double) * FluidRecord::size);
-  memcpy(dragsum[j], dragsum[i], sizeof(double) * DragRecord::size);
-  memcpy(fluidforce[j], fluidforce[i], sizeof(double) * 3);
+  memcpy(record[j], record[i], sizeof(double) * DragRecord::size);
 }
 
 void FixCoupleSoil::set_arrays(int i)
 {
   memset(fluid[i], 0, sizeof(double) * FluidRecord::size);
-  memset(dragsum[i], 0, sizeof(double) * DragRecord::size);
-  memset(fluidforce[i], 0, sizeof(double) * 3);
+  memset(record[i], 0, sizeof(double) * DragRecord::size);  // Gain 0: not in the fluid yet
 }
 
 int FixCoupleSoil::pack_exchange(int i, double *buf)
 {
   memcpy(buf, fluid[i], sizeof(double) * FluidRecord::size);
-  memcpy(buf + FluidRecord::size, dragsum[i], sizeof(double) * DragRecord::size);
+  memcpy(buf + FluidRecord::size, record[i], sizeof(double) * DragRecord::size);
   return FluidRecord::size + DragRecord::size;
 }
 
 int FixCoupleSoil::unpack_exchange(int nlocal, double *buf)
 {
   memcpy(fluid[nlocal], buf, sizeof(double) * FluidRecord::size);
-  memcpy(dragsum[nlocal], buf + FluidRecord::size, sizeof(double) * DragRecord::size);
+  memcpy(record[nlocal], buf + FluidRecord::size, sizeof(double) * DragRecord::size);
   return FluidRecord::size + DragRecord::size;
 }
 
@@ -371,10 +401,10 @@ namespace { const int kRestartSize = 1 + 3 + 3; }
 int FixCoupleSoil::pack_restart(int i, double *buf)
 {
   buf[0] = kRestartSize;  // LAMMPS convention: the chunk's length first
-  memcpy(buf + 1, fluidforce[i], sizeof(double) * 3);
-  // What the next sub-cycle would keep as its last mean drag (reset_accumulators)
+  memcpy(buf + 1, &record[i][DragRecord::ForceX], sizeof(double) * 3);
+  // What the next sub-cycle would keep as its last mean drag (begin_subcycle)
   for (int k = 0; k < 3; k++)
-    buf[4 + k] = nsteps > 0 ? dragsum[i][DragRecord::Fx + k] / nsteps : dragsum[i][DragRecord::LastFx + k];
+    buf[4 + k] = nsteps > 0 ? record[i][DragRecord::Fx + k] / nsteps : record[i][DragRecord::LastFx + k];
   return kRestartSize;
 }
 
@@ -383,8 +413,8 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  memcpy(fluidforce[nlocal], &extra[nlocal][m + 1], sizeof(double) * 3);
-  memcpy(&dragsum[nlocal][DragRecord::LastFx], &extra[nlocal][m + 4], sizeof(double) * 3);
+  memcpy(&record[nlocal][DragRecord::ForceX], &extra[nlocal][m + 1], sizeof(double) * 3);
+  memcpy(&record[nlocal][DragRecord::LastFx], &extra[nlocal][m + 4], sizeof(double) * 3);
   have_last = true;
 }
 
@@ -400,5 +430,5 @@ int FixCoupleSoil::maxsize_restart()
 
 double FixCoupleSoil::memory_usage()
 {
-  return static_cast<double>(atom->nmax) * (FluidRecord::size + DragRecord::size + 3) * sizeof(double);
+  return static_cast<double>(atom->nmax) * (FluidRecord::size + DragRecord::size + 1) * sizeof(double);
 }

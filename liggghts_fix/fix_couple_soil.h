@@ -7,7 +7,10 @@
    re-evaluates the drag of each particle from its current velocity and the fluid
    state (velocity, porosity, pressure gradient) frozen over the sub-cycle, adds
    drag and buoyancy to the particle force, and sums the drag so the fluid gets
-   the interval average. Keywords and defaults: README.md, "The fix".
+   the interval average. What does not change within the sub-cycle is worked out
+   once at its start (begin_subcycle), so a DEM step costs a few multiplications,
+   a square root and about two cache lines per grain. Keywords and defaults:
+   README.md, "The fix".
 ------------------------------------------------------------------------- */
 
 #ifdef FIX_CLASS
@@ -51,7 +54,10 @@ class FixCoupleSoil : public Fix {
 
   // --- accessed by the coupling session (liggghts_session.cpp) ---
   void set_fluid_properties(double rho, double mu) { rho_fluid = rho; mu_fluid = mu; }
-  void reset_accumulators();
+  void begin_subcycle();
+  long long drag_law_evaluations() const { return evaluations; }
+  long long grain_steps() const { return grainsteps; }
+  double step_seconds() const { return stepseconds; }
   int every() const { return every_; }
   soilcfd::Formulation model() const { return model_; }
   bool implicit_drag() const { return implicit_; }
@@ -60,14 +66,15 @@ class FixCoupleSoil : public Fix {
   }
   const std::string &command() const { return command_; }
   double *fluid_data() { return fluid ? fluid[0] : nullptr; }
-  const double *drag_data() const { return dragsum ? dragsum[0] : nullptr; }
+  const double *drag_data() const { return record ? record[0] : nullptr; }
   int steps_accumulated() const { return nsteps; }
 
  private:
   void apply(bool accumulate);
-  void check_in_box(int i);
+  void evaluate_drag(int i, double slip);
+  void left_box(int i, int axis);
   void warn_explicit(int i, double beta, double n);
-  double slip_window(double d, double n, double slip, double beta) const;
+  double slip_window(int i, double n, double slip, double beta) const;
   [[noreturn]] void fail(const std::string &msg);
 
   int every_;                         // DEM steps per CFD step
@@ -78,16 +85,19 @@ class FixCoupleSoil : public Fix {
   bool implicit_;                     // backward-Euler half-kick factor on the drag
   bool continuity_;                   // fluid velocity answers the particle's change (apply())
   bool warned_explicit;               // warn_explicit() said it already
-  double slip_tol;                    // drag law re-evaluated once beta would change by this (slip_window())
+  double slip_tol;                    // drag law re-evaluated once the force would change by this (slip_window())
   std::string command_;
 
   double rho_fluid, mu_fluid;         // set by soilFoam from transportProperties
   double gravity[3];
-  double **fluid;                     // per atom: soilcfd::FluidRecord
-  double **dragsum;                   // per atom: soilcfd::DragRecord, summed over steps
-  double **fluidforce;                // per atom: drag + buoyancy of the last step (f_ID[1..3])
+  double **fluid;                     // per atom: soilcfd::FluidRecord (written by the adapter)
+  double **record;                    // per atom: soilcfd::DragRecord (sums, sub-cycle constants)
+  double **forcerows;                 // per atom: &record[i][ForceX], drag + buoyancy of the last
+                                      // step, the fix's per-atom output f_ID[1..3]
   int nsteps;
-  bool have_last;                     // fluidforce holds a last step's force (run or restart)
+  long long evaluations, grainsteps;  // drag law evaluations against grain-steps (slip_tol)
+  double stepseconds;                 // wall time of post_force: the per-step drag's cost
+  bool have_last;                     // the record holds a last step's force (run or restart)
 };
 
 }  // namespace LAMMPS_NS

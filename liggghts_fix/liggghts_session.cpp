@@ -105,6 +105,14 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     setupNeeded_ = true;
   }
 
+  soilcfd::StepDragStats stepDragStats() const override {
+    soilcfd::StepDragStats st;
+    st.grainSteps = fix_->grain_steps();
+    st.evaluations = fix_->drag_law_evaluations();
+    st.seconds = fix_->step_seconds();
+    return st;
+  }
+
   void prepare() override {
     // `run 0` sets LIGGGHTS up (neighbour lists, ghosts, fix init) and writes the start
     // state's output. Its setup also clears the fix's per-particle fluid state, so the
@@ -115,7 +123,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   }
 
   void run(int steps) override {
-    fix_->reset_accumulators();
+    fix_->begin_subcycle();
     char cmd[64];
     std::snprintf(cmd, sizeof cmd, setupNeeded_ ? "run %d post no" : "run %d pre no post no", steps);
     setupNeeded_ = false;

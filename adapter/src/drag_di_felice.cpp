@@ -35,6 +35,19 @@ class DiFelice final : public DragLaw {
     return 0.125 * 3.14159265358979323846 * in.rhoFluid * in.diameter * in.diameter *
            cdTimesSlip * std::pow(in.porosity, 1.0 - diFeliceChi(Re));
   }
+
+  // d ln beta / d ln u = 2 d ln s / d ln u - ln(n) d chi / d ln Re, with
+  // d ln s / d ln u = 0.315 sqrt(u) / s and d chi / d log10 Re = -0.65 a exp(-a^2/2),
+  // a = 1.5 - log10 Re: as cheap as the parts of beta it shares.
+  double slope(const DragInput& in) const override {
+    const double Re = particleReynolds(in);
+    if (!(Re > 0.0)) return 0.0;
+    const double root = 0.63 * std::sqrt(in.slip);
+    const double s = root + 4.8 * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
+    const double a = 1.5 - std::log10(Re);
+    const double dChiDlog10Re = -0.65 * a * std::exp(-0.5 * a * a);
+    return root / s - std::log(in.porosity) * dChiDlog10Re / std::log(10.0);
+  }
 };
 
 const Registrar<DragLaw, DiFelice> registerDiFelice(

@@ -13,6 +13,7 @@ class Stokes final : public DragLaw {
   double beta(const DragInput& in) const override {
     return 3.0 * 3.14159265358979323846 * in.mu * in.diameter * std::pow(in.porosity, 1.0 - 3.7);
   }
+  double slope(const DragInput&) const override { return 0.0; }  // beta does not depend on the slip
 };
 
 const Registrar<DragLaw, Stokes> registerStokes(

@@ -59,6 +59,10 @@ volScalarField Ksl
     zeroGradientFvPatchScalarField::typeName
 );
 
+// The run's wall clock starts with LIGGGHTS (reading its script, its first setup), so that
+// the breakdown's phases add up to the total.
+progressLine progress(runTime);
+
 Info<< "Starting LIGGGHTS (constant/couplingProperties)\n" << endl;
 demCoupling coupling(mesh, rho, nu);
 
@@ -89,5 +93,3 @@ label pRefCell = 0;
 scalar pRefValue = 0.0;
 setRefCell(p, pimple.dict(), pRefCell, pRefValue);
 mesh.setFluxRequired(p.name());
-
-progressLine progress(runTime);

@@ -10,6 +10,7 @@
 
 #include "IFstream.H"
 
+#include <cstdio>
 #include <sys/resource.h>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -656,6 +657,47 @@ void Foam::demCoupling::writeRestart()
 }
 
 
+void Foam::demCoupling::reportCouplingCost(const scalar wallSeconds) const
+{
+    // The fix's drag at every DEM step is inside LIGGGHTS' time; taken out of it, the
+    // coupling's own work against the rest of the run is the overhead measured within one
+    // run, at one machine speed (bench/overhead.sh also compares separate runs).
+    const soilcfd::StepDragStats st = dem_->stepDragStats();
+    const scalar grainSteps = returnReduce(scalar(st.grainSteps), sumOp<scalar>());
+    const scalar evaluations = returnReduce(scalar(st.evaluations), sumOp<scalar>());
+    using soilcfd::Phase;
+    const scalar exchange = timers_.seconds(Phase::Locate) + timers_.seconds(Phase::VoidFraction)
+        + timers_.seconds(Phase::Forces) + timers_.seconds(Phase::Exchange);
+    const scalar own = st.seconds + exchange;
+    const scalar rest = wallSeconds - own;
+    char line[256];
+    std::snprintf
+    (
+        line, sizeof line,
+        "  of the DEM time, the fix's drag at every step %.3f s (%.1f ns per grain-step,"
+        " drag law evaluated at %.1f %% of them)\n"
+        "coupling's own work (that drag + locate + void fraction + forces + exchange):"
+        " %.3f s, %+.1f %% on the rest of the run\n",
+        st.seconds, grainSteps > 0 ? 1e9*st.seconds*Pstream::nProcs()/grainSteps : 0.0,
+        grainSteps > 0 ? 100*evaluations/grainSteps : 0.0,
+        own, rest > 0 ? 100*own/rest : 0.0
+    );
+    Info<< line << endl;
+    if (Pstream::parRun())
+    {
+        // Per rank: a rank without particles has neither drag steps nor exchange work.
+        std::snprintf
+        (
+            line, sizeof line,
+            "coupling work on this rank: %lld grain-steps, fix drag %.3f s, locate + void"
+            " fraction + forces + exchange %.3f s",
+            st.grainSteps, st.seconds, exchange
+        );
+        Pout<< line << endl;
+    }
+}
+
+
 void Foam::demCoupling::finish(const scalar wallSeconds) const
 {
     // Ranks differ; the master's table is the one shown (its phases add up).
@@ -677,7 +719,8 @@ void Foam::demCoupling::finish(const scalar wallSeconds) const
         Info<< nl;
     }
     Info<< guards_->summary().c_str()
-        << timers_.breakdown(wallSeconds).c_str() << endl;
+        << timers_.breakdown(wallSeconds).c_str();
+    reportCouplingCost(wallSeconds);
     // Peak resident memory of each rank (both codes and the exchange): it must depend on
     // the rank's own particles and cells, not on the global count.
     struct rusage usage;

@@ -191,6 +191,9 @@ public:
         //- Timing breakdown and summary at the end of the run
         void finish(const scalar wallSeconds) const;
 
+        //- The per-step drag's and the exchange's cost against the rest
+        void reportCouplingCost(const scalar wallSeconds) const;
+
         //- Destroy the LIGGGHTS instance (before MPI_Finalize)
         void shutdown();
 };

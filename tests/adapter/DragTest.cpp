@@ -75,6 +75,29 @@ TEST(DiFelice, ZeroSlipLimitIsStokesTimes0p96) {
   }
 }
 
+TEST(DiFelice, SlopeIsTheLogDerivativeOfBeta) {
+  // The fix's slip window rests on d ln beta / d ln slip: the exact form against a central
+  // difference (error O(h^2) = 1e-8) from the Stokes to the Newton regime, including the
+  // dip of chi at Re = 31.6 where the voidage term dominates.
+  auto law = DragRegistry::instance().create("difelice", "test");
+  const double h = 1e-4;
+  for (double n : {0.4, 0.7, 1.0})
+    for (double Re : {1e-4, 1e-2, 1.0, 31.6, 1e2, 1e4}) {
+      const double d = 5e-4, mu = 1e-3, rho = 1000.0;
+      const DragInput in{d, rho, mu, n, Re * mu / (n * rho * d)};
+      DragInput up = in, down = in;
+      up.slip *= std::exp(h);
+      down.slip *= std::exp(-h);
+      const double numeric = (std::log(law->beta(up)) - std::log(law->beta(down))) / (2 * h);
+      EXPECT_NEAR(law->slope(in), numeric, 1e-6) << "n " << n << " Re " << Re;
+    }
+  // Stokes-like at zero slip: beta does not change to first order.
+  EXPECT_EQ(law->slope({5e-4, 1000.0, 1e-3, 0.5, 0.0}), 0.0);
+  // The general one-sided difference every law inherits is within 1 % of the exact one.
+  const DragInput mid{5e-4, 1000.0, 1e-3, 0.5, 0.05};
+  EXPECT_NEAR(law->DragLaw::slope(mid), law->slope(mid), 0.01 * std::fabs(law->slope(mid)));
+}
+
 TEST(DragRegistry, UnknownNameListsAllowedOnes) {
   try {
     DragRegistry::instance().create("ergun", "fix couple/soil: drag");

@@ -16,15 +16,17 @@ struct FluidRecord {
   // CellRank and Cell hold rank+1 and cell+1 of the cell holding the centre; 0 = not in fluid.
 };
 
-// Per particle, what the fix accumulated over the sub-cycle: the sum over DEM steps of
-// the drag force it applied and of the drag coefficient beta; the mean drag of the
-// sub-cycle before (how fast the exchanged force changes: coupling_rates.hpp); and the
-// particle's velocity at the start of the sub-cycle (the fix's continuity correction);
-// the slip, drag coefficient and slip window of the drag law's last evaluation (the fix's
-// slip_tol).
+// Per particle, the fix's record for the sub-cycle, one contiguous row so that a DEM step
+// reads and writes about two cache lines per grain. The adapter reads the sums (the drag
+// the particle felt, summed over the sub-cycle's DEM steps, and beta summed likewise) and
+// the mean drag of the sub-cycle before (how fast the exchanged force changes:
+// coupling_rates.hpp). The rest is the fix's own, set from the fluid state once per
+// sub-cycle: the fluid velocity less the continuity correction's offset W and its gain,
+// u* - v = W - Gain v (Gain = 0: not in the fluid); the buoyancy force; the slip, beta and
+// slip window of the drag law's last evaluation (slip_tol); the last step's fluid force.
 struct DragRecord {
-  enum : int { Fx, Fy, Fz, Beta, LastFx, LastFy, LastFz, StartVx, StartVy, StartVz, CacheSlip, CacheBeta,
-               CacheWindow, size };
+  enum : int { Fx, Fy, Fz, Beta, Wx, Wy, Wz, Gain, Bx, By, Bz, CacheSlip, CacheBeta, CacheWindow,
+               ForceX, ForceY, ForceZ, LastFx, LastFy, LastFz, size };
 };
 
 struct LocalParticles {
@@ -36,6 +38,12 @@ struct LocalParticles {
   const double* drag = nullptr;    // DragRecord::size per particle
   double* fluid = nullptr;         // FluidRecord::size per particle
   int stepsAccumulated = 0;        // DEM steps summed into `drag`
+};
+
+struct StepDragStats {
+  long long grainSteps = 0;   // particle-steps coupled to the fluid
+  long long evaluations = 0;  // drag law evaluations among them (the rest reuse beta: slip_tol)
+  double seconds = 0.0;       // wall time of the fix's per-step loop
 };
 
 class DemEngine {
@@ -62,6 +70,9 @@ class DemEngine {
   virtual long long step() const = 0;
   // Writes the DEM state (particles, contact history, walls) to `file`. Collective.
   virtual void writeRestart(const std::string& file) = 0;
+  // What the fix's drag at every DEM step has cost on this rank so far (part of the
+  // DEM's time): zeros if the engine does not measure it.
+  virtual StepDragStats stepDragStats() const { return {}; }
 };
 
 }  // namespace soilcfd

@@ -29,6 +29,9 @@ class DragLaw {
   virtual ~DragLaw() = default;
   // beta [kg/s] for the formulation-B drag, finite as slip -> 0.
   virtual double beta(const DragInput& in) const = 0;
+  // d ln(beta) / d ln(slip) here: how strongly beta follows the slip (the fix's slip_tol
+  // window). Measured with one more evaluation unless the law knows it exactly.
+  virtual double slope(const DragInput& in) const;
 };
 
 using DragRegistry = Registry<DragLaw>;
