@@ -63,7 +63,10 @@ for rep in range(1, repeat + 1):
                      coupling=sum(ph(k) for k in ("locate", "void fraction", "forces", "exchange")),
                      loop=loop, steps=int(re.search(r"Coupled (\d+) CFD steps", text).group(1)),
                      grains=int(re.search(r"particles (\d+)", text).group(1)),
-                     share=float(re.search(r"drag law evaluated at ([0-9.]+) %", text).group(1))))
+                     share=float(re.search(r"drag law evaluated at ([0-9.]+) %", text).group(1)),
+                     fix=float(re.search(r"drag at every step ([0-9.]+) s", text).group(1)),
+                     ns=float(re.search(r"\(([0-9.]+) ns per grain-step", text).group(1)),
+                     inside=float(re.search(r"([-+0-9.]+) % on the rest of the run", text).group(1))))
 best = min(runs, key=lambda r: r["total"])        # the fastest coupled run
 loop = min(r["loop"] for r in runs)               # the fastest DEM-only run
 spread = lambda xs: round(max(xs) / min(xs) - 1, 3)
@@ -71,7 +74,8 @@ overhead = best["total"] / (loop + best["cfd"]) - 1
 row = dict(grains=best["grains"], porosity=n, cfd_steps=best["steps"], repeats=repeat,
            coupled_total_s=best["total"], coupled_dem_s=best["dem"], cfd_s=best["cfd"],
            coupling_phases_s=round(best["coupling"], 4), dem_only_loop_s=round(loop, 3),
-           fix_drag_in_dem_s=round(best["dem"] - loop, 4), drag_law_share_pct=best["share"],
+           fix_drag_s=best["fix"], fix_ns_per_grain_step=best["ns"], drag_law_share_pct=best["share"],
+           overhead_inside_run_pct=best["inside"],
            coupled_spread=spread([r["total"] for r in runs]), dem_only_spread=spread([r["loop"] for r in runs]),
            overhead=round(overhead, 4))
 new = not os.path.exists(csv)
@@ -82,6 +86,6 @@ with open(csv, "a") as f:
 for k, v in row.items():
     print(f"{k:22s} {v}")
 print(f"overhead: coupled {best['total']:.2f} s against DEM only {loop:.2f} s + CFD only {best['cfd']:.2f} s: "
-      f"{100 * overhead:+.1f} % (fastest of {repeat} each)")
+      f"{100 * overhead:+.1f} % (fastest of {repeat} each); inside the run {best['inside']:+.1f} %")
 PY
 done

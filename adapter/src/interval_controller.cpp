@@ -56,7 +56,7 @@ IntervalChoice IntervalController::next(const CouplingRates& r, int lastSteps) c
   proportional(r.fluidCourant, s_.fluidCourant, IntervalLimit::FluidCourant);
   proportional(r.forceChange, s_.forceChange, IntervalLimit::ForceChange);
   proportional(r.porosityChange, s_.porosityChange, IntervalLimit::PorosityChange);
-  proportional(r.pressureChange, s_.pressureChange, IntervalLimit::PressureChange);
+  proportional(r.pressureChange - r.pressureFloor, s_.pressureChange, IntervalLimit::PressureChange);
   limit(r.entryTime, IntervalLimit::Entry);
   limit(s_.maxTauRatio * r.tauEff, IntervalLimit::TauRatio);
   const int grown = static_cast<int>(std::floor(lastSteps * s_.growth));

@@ -26,7 +26,7 @@ try:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     fig, ax = plt.subplots(figsize=(6.5, 4.2))
-    styles = {"dry": "C0--", "dry-rolling": "C0-", "wet": "C3--", "wet-rolling": "C3-"}
+    styles = {"dry": "C0--", "dry-rolling": "C0-", "wet": "C3--", "wet-rolling": "C3-", "dry-air": "C2:"}
     for v in variants:
         r = [x for x in rows if x["variant"] == v]
         ax.plot([1e3 * float(x["r"]) for x in r], [float(x["sigma_zz"]) for x in r], styles.get(v, "-"),

@@ -257,6 +257,11 @@ Foam::demCoupling::demCoupling
                 IFstream is(state);
                 const dictionary d(is);
                 pressurePeak_ = d.lookupOrDefault<scalar>("pressurePeak", 0.0);
+                if (d.found("pressureFloor"))
+                {
+                    const scalarList f(d.lookup("pressureFloor"));
+                    if (f.size() == 3) pressureFloor_.restore({f[0], f[1], f[2]});
+                }
                 resumedSteps_ = d.lookupOrDefault<label>("nextSteps", 0);
             }
             Info<< "Coupling: resumed at t = " << mesh.time().timeName()
@@ -463,7 +468,7 @@ void Foam::demCoupling::logStep
             couplingLog_()
                 << "t,steps,dem_particles,particles_in_fluid,particle_volume_in_cells,"
                    "particle_courant,fluid_courant,force_change,porosity_change,pressure_change,tau_eff,"
-                   "entry_time,min_porosity,max_porosity,kinetic_energy,next_steps,limit" << nl;
+                   "entry_time,min_porosity,max_porosity,kinetic_energy,next_steps,limit,pressure_floor" << nl;
         }
         auto finite = [](scalar x) { return std::isfinite(x) ? x : -1.0; };
         OFstream& os = couplingLog_();
@@ -474,7 +479,7 @@ void Foam::demCoupling::logStep
             << r.particleCourant << ',' << r.fluidCourant << ',' << r.forceChange << ','
             << r.porosityChange << ',' << r.pressureChange << ',' << finite(r.tauEff) << ',' << finite(r.entryTime) << ','
             << nMin << ',' << nMax << ',' << r.kineticEnergy << ',' << nextSteps_ << ','
-            << (controller_ ? soilcfd::toString(limit_) : "fixed") << endl;
+            << (controller_ ? soilcfd::toString(limit_) : "fixed") << ',' << r.pressureFloor << endl;
     }
 }
 
@@ -517,7 +522,17 @@ Foam::label Foam::demCoupling::stepsToNextStop(const label steps) const
     {
         const scalar wi = rt.controlDict().get<scalar>("writeInterval");
         const scalar t0 = rt.startTime().value();
-        cap(t0 + (std::floor((t - t0)/wi + 1e-6) + 1)*wi);
+        const scalar tWrite = t0 + (std::floor((t - t0)/wi + 1e-6) + 1)*wi;
+        cap(tWrite);
+        // OpenFOAM writes at the first step that ends within half its own length of a
+        // write time. A step that falls short of landing must end further away than
+        // that, or the fields (and the restart) are written there, early, and a run
+        // resumed from it counts its write times from there: 1.5 n < k.
+        const label k = label(std::floor((tWrite - t)/dt + 0.5));
+        if (n < k && 3*n >= 2*k)
+        {
+            n = max(label(1), (2*k - 1)/3);
+        }
     }
     return n;
 }
@@ -554,6 +569,7 @@ void Foam::demCoupling::control
             pressurePeak_ = max(pressurePeak_, now);
             const scalar scale = max(max(now, 0.1*pressurePeak_), dem_->gravity()*minCellSize_);
             r.pressureChange = gMax(mag(p.primitiveField() - pressureBefore_))/max(scale, VSMALL);
+            r.pressureFloor = pressureFloor_.update(in.interval, r.pressureChange);
         }
         pressureBefore_ = p.primitiveField();
     }
@@ -571,6 +587,7 @@ void Foam::demCoupling::control
             if (mag(te - t) < 0.5*dt)
             {
                 c = {controller_->settings().minSteps, soilcfd::IntervalLimit::Event};
+                pressureFloor_.forget();
             }
             else if (te > t)
             {
@@ -651,7 +668,9 @@ void Foam::demCoupling::writeRestart()
         // What the adaptive interval remembers beyond the fields: the pressure's peak
         OFstream os(file.lessExt() + ".coupling");
         os.precision(17);
+        const std::array<double, 3> floor = pressureFloor_.state();
         os  << "pressurePeak " << pressurePeak_ << ';' << nl
+            << "pressureFloor (" << floor[0] << ' ' << floor[1] << ' ' << floor[2] << ");" << nl
             << "nextSteps " << nextSteps_ << ';' << nl;
     }
 }

@@ -40,6 +40,7 @@ SourceFiles
 #include "soilcfd/coupling_map.hpp"
 #include "soilcfd/coupling_rates.hpp"
 #include "soilcfd/interval_controller.hpp"
+#include "soilcfd/change_floor.hpp"
 #include "soilcfd/stability_guards.hpp"
 #include "soilcfd/dem_engine.hpp"
 #include "soilcfd/locate.hpp"
@@ -81,6 +82,7 @@ class demCoupling
         soilcfd::IntervalLimit limit_;    // what set nextSteps_
         scalarField pressureBefore_;      // p of the step before
         scalar pressurePeak_;             // largest max |p| so far
+        soilcfd::ChangeFloor pressureFloor_;  // what of its change the interval cannot remove
         scalarList events_;               // times the script changes the loading
         scalar porosityChange_;           // largest |dn| of a cell in the last mapping
         scalarField cellSize_;            // cube root of each cell's volume [m]

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "soilcfd/change_floor.hpp"
 #include "soilcfd/coupling_rates.hpp"
 #include "soilcfd/errors.hpp"
 #include "soilcfd/interval_controller.hpp"
@@ -132,6 +133,61 @@ TEST(StabilityGuards, WarnOnceWithTheNumberAndTheRemedyThenOnlyWhenItDoubles) {
   StabilityGuards q(GuardLimits(), kDt, true, false, 10);
   EXPECT_TRUE(q.check(quiet(100), 100, 0.1).empty());
   EXPECT_TRUE(q.summary().empty());
+}
+
+TEST(ChangeFloor, FoundOnlyWhereACutIntervalLeavesTheChangeAsItWas) {
+  // A change proportional to the interval (a pore pressure dissipating): no floor, whether
+  // the interval is cut or grown.
+  ChangeFloor proportional;
+  for (double T : {100.0, 50.0, 25.0, 40.0, 60.0, 30.0}) EXPECT_NEAR(proportional.update(T, 2e-4 * T), 0.0, 1e-15);
+  // A decaying process: each cut also meets a smaller rate. Still no floor.
+  ChangeFloor decaying;
+  double rate = 4e-4;
+  for (double T : {100.0, 50.0, 25.0, 12.0, 18.0, 27.0}) {
+    EXPECT_EQ(decaying.update(T, rate * T), 0.0);
+    rate *= 0.7;
+  }
+  // The incompressible pressure's answer to moving grains: 3 % whatever the interval. The
+  // first cut shows it; the controller then sees nothing to shrink for.
+  ChangeFloor noise;
+  EXPECT_EQ(noise.update(100, 0.03), 0.0);
+  EXPECT_NEAR(noise.update(50, 0.03), 0.03, 1e-15);
+  EXPECT_NEAR(noise.update(75, 0.03), 0.03, 1e-15);   // grown, the change did not grow: kept
+  // Half noise, half proportional: c = 0.01 + 2e-4 T
+  ChangeFloor mixed;
+  mixed.update(100, 0.01 + 2e-4 * 100);
+  EXPECT_NEAR(mixed.update(60, 0.01 + 2e-4 * 60), 0.01, 1e-12);
+  EXPECT_NEAR(mixed.update(90, 0.01 + 2e-4 * 90), 0.01, 1e-12);
+  // A load arriving right after a cut: the change jumps; that is no floor
+  ChangeFloor load;
+  load.update(100, 0.001);
+  EXPECT_EQ(load.update(10, 0.5), 0.0);
+  // The cloud's pressure: a little larger at the shorter interval. A floor, and forgotten
+  // at an event.
+  ChangeFloor cloud;
+  cloud.update(15, 0.064);
+  EXPECT_NEAR(cloud.update(10, 0.078), 0.078, 1e-15);
+  cloud.forget();
+  EXPECT_EQ(cloud.floor(), 0.0);
+  // Never above the change seen
+  EXPECT_NEAR(noise.update(75, 0.01), 0.01, 1e-15);
+  // Restart: the state carries over exactly
+  ChangeFloor resumed;
+  resumed.restore(noise.state());
+  EXPECT_EQ(resumed.update(40, 0.01), noise.update(40, 0.01));
+}
+
+TEST(AdaptiveInterval, PressureLimitsOnlyThePartAboveItsFloor) {
+  AdaptiveSettings s;
+  s.growth = 100.0;
+  IntervalController c(s, kDt);
+  CouplingRates r = quiet(100);
+  r.pressureChange = 0.03;  // over the limit 0.02: alone it cuts 100 -> 66
+  EXPECT_EQ(c.next(r, 100).steps, 66);
+  r.pressureFloor = 0.02;   // 0.01 of it grows with the interval -> 200
+  EXPECT_EQ(c.next(r, 100).steps, 200);
+  r.pressureFloor = 0.03;   // none of it does: not a limit
+  EXPECT_NE(c.next(r, 100).limit, IntervalLimit::PressureChange);
 }
 
 }  // namespace

@@ -36,6 +36,7 @@ struct CouplingRates {
   double fluidCourant = 0.0;
   double porosityChange = 0.0;
   double pressureChange = 0.0;
+  double pressureFloor = 0.0;    // the part of it a shorter interval would not remove (change_floor.hpp)
   double entryLag = 0.0;         // [s]
   double kineticEnergy = 0.0;    // of all particles [J] (the stress suite's energy check)
 };

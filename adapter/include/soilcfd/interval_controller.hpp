@@ -4,7 +4,8 @@
 //
 // Each criterion is a change per step with a limit. A change that grows with the interval
 // (Courant numbers, force and porosity change) gives the largest interval that keeps it at
-// its limit, extrapolated linearly from the last step; the entry time ends the interval
+// its limit, extrapolated linearly from the last step (for the pressure, the part of its
+// change above the floor a shorter interval does not remove: change_floor.hpp); the entry time ends the interval
 // when the first particle outside the mesh reaches it (it feels the fluid from there, not
 // up to a whole interval later); tau_eff caps the interval at the range the stress suite
 // showed stable. Events (times at which the script changes the loading) are landed on,
