@@ -28,7 +28,7 @@ for ((rep = 1; rep <= repeat; rep++)); do
       || { tail "$out/rep$rep.$v.log"; die "sandpile $v failed"; }
   done
 done
-seeds=(15485863 32452843)
+seeds=(1299709 7368787)   # primes other than the script's particletemplate seed (15485863)
 for p in "${seeds[@]}"; do
   "$root/cases/sandpile/Allrun" --smoke --variant dry --seed "$p" --out "$out/seed_$p" > "$out/seed_$p.log" 2>&1 \
     || { tail "$out/seed_$p.log"; die "sandpile dry (seed $p) failed"; }

@@ -145,8 +145,12 @@ def main():
             r.update(assess(case, res, log))
         else:
             # the run stopped: say why (the solver's or LIGGGHTS' own message)
-            text = open(log).read() if os.path.exists(log) else open(res + ".log").read()
-            why = re.findall(r"ERROR: (?:fix \S+ all couple/soil[^:]*: )?(.+)", text)
+            # the stage's solver log and the Allrun's own (a later stage may be the one that failed)
+            text = "".join(open(f).read() for f in (log, res + ".log") if os.path.exists(f))
+            why = [w for w in re.findall(r"ERROR: (?:fix \S+ all couple/soil[^:]*: )?(.+)", text)
+                   if not w.startswith("soilFoam did not finish")]
+            if any("Did not assign all atoms" in w for w in why):
+                why = ["particles outside the box when the next stage read them (they had blown up)"]
             rows = coupling_rows(res)
             guards = sorted(set(re.findall(r"coupling guard at t = [0-9.e+-]+ s: (.+?) [0-9.e+-]+ >", text)))
             if "explicit drag is unstable" in text:
