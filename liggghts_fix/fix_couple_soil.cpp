@@ -194,8 +194,9 @@ void FixCoupleSoil::begin_subcycle()
       for (int k = 0; k < 3; k++) r[DragRecord::LastFx + k] = r[DragRecord::Fx + k] / nsteps;
     r[DragRecord::Fx] = r[DragRecord::Fy] = r[DragRecord::Fz] = r[DragRecord::Beta] = 0.0;
     r[DragRecord::CacheWindow] = -1.0;  // the porosity is new: evaluate the drag law again
-    if (s[FluidRecord::Cell] == 0.0) {  // not in the fluid: no force, no cost
+    if (s[FluidRecord::Cell] == 0.0) {  // not in the fluid: no force, no cost in the DEM steps
       r[DragRecord::Gain] = 0.0;
+      r[DragRecord::ForceX] = r[DragRecord::ForceY] = r[DragRecord::ForceZ] = 0.0;
       continue;
     }
     // Continuity correction: the fluid velocity seen over the sub-cycle answers the
@@ -310,10 +311,7 @@ void FixCoupleSoil::apply(bool accumulate)
       if (!(xi[k] >= lo[k] && xi[k] <= hi[k])) left_box(i, k);
     double *r = record[i];
     const double gain = r[DragRecord::Gain];
-    if (gain == 0.0) {  // not in the fluid
-      r[DragRecord::ForceX] = r[DragRecord::ForceY] = r[DragRecord::ForceZ] = 0.0;
-      continue;
-    }
+    if (gain == 0.0) continue;  // not in the fluid (its force was zeroed by begin_subcycle)
     ++coupled;
     double ur[3];
     for (int k = 0; k < 3; k++) ur[k] = r[DragRecord::Wx + k] - gain * v[i][k];
