@@ -235,14 +235,13 @@ void FixCoupleSoil::begin_subcycle()
 // with the slip in the Stokes regime), and a window never spans more than a 20 % change of
 // beta. A negative window: evaluate at every step; an infinite one: beta does not depend on
 // the slip.
-double FixCoupleSoil::slip_window(int i, double n, double slip, double beta) const
+double FixCoupleSoil::slip_window(int i, double d, double n, double slip, double beta) const
 {
   if (slip_tol <= 0.0) return -1.0;
-  const double d = 2.0 * atom->radius[i];
   const double floor = 1e-3 * mu_fluid / (n * rho_fluid * d);
   const double u = slip > floor ? slip : floor;
-  const double g = sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
-  const double weight = fabs(atom->rmass[i] - (buoyancy_ ? rho_fluid * soilcfd::sphereVolume(d) : 0.0)) * g;
+  const double weight =
+      fabs(atom->rmass[i] - (buoyancy_ ? rho_fluid * soilcfd::sphereVolume(d) : 0.0)) * gravity_magnitude();
   const double allowed = slip_tol * fmax(beta * slip, weight);
   auto window = [&](double s) {
     if (!(s > 0.0)) return HUGE_VAL;
@@ -347,7 +346,7 @@ void FixCoupleSoil::evaluate_drag(int i, double slip)
   else if (!warned_explicit && beta * gain * update->dt > 2.0 * m) warn_explicit(i, beta * gain, n);
   r[DragRecord::CacheSlip] = slip;
   r[DragRecord::CacheBeta] = beta;
-  r[DragRecord::CacheWindow] = slip_window(i, n, slip, beta);
+  r[DragRecord::CacheWindow] = slip_window(i, d, n, slip, beta);
   ++evaluations;
 }
 

@@ -74,7 +74,7 @@ class FixCoupleSoil : public Fix {
   void evaluate_drag(int i, double slip);
   void left_box(int i, int axis);
   void warn_explicit(int i, double beta, double n);
-  double slip_window(int i, double n, double slip, double beta) const;
+  double slip_window(int i, double d, double n, double slip, double beta) const;
   [[noreturn]] void fail(const std::string &msg);
 
   int every_;                         // DEM steps per CFD step

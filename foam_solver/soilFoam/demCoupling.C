@@ -523,14 +523,17 @@ Foam::label Foam::demCoupling::stepsToNextStop(const label steps) const
         const scalar wi = rt.controlDict().get<scalar>("writeInterval");
         const scalar t0 = rt.startTime().value();
         const scalar tWrite = t0 + (std::floor((t - t0)/wi + 1e-6) + 1)*wi;
-        cap(tWrite);
-        // OpenFOAM writes at the first step that ends within half its own length of a
-        // write time. A step that falls short of landing must end further away than
-        // that, or the fields (and the restart) are written there, early, and a run
-        // resumed from it counts its write times from there: 1.5 n < k.
         const label k = label(std::floor((tWrite - t)/dt + 0.5));
-        if (n < k && 3*n >= 2*k)
+        if (k >= 1 && k <= n)
         {
+            n = k;
+        }
+        else if (n < k && 3*n >= 2*k)
+        {
+            // OpenFOAM writes at the first step that ends within half its own length of
+            // a write time. A step that falls short of landing must end further away
+            // than that, or the fields (and the restart) are written there, early, and a
+            // run resumed from it counts its write times from there: 1.5 n < k.
             n = max(label(1), (2*k - 1)/3);
         }
     }
