@@ -41,11 +41,17 @@ for ((rep = 1; rep <= repeat; rep++)); do
   sed -e '/couple\/soil/d' "$dem/in.cloud" > "$script"
   steps=$($PYTHON -c "import json; p = json.load(open('$run/coupled/parameters.json')); print(round($end / p['dt_dem']))")
   echo "run $steps" >> "$script"
-  vars=$(foamDictionary -entry demVariables "$run/coupled/run/CFD/constant/couplingProperties" | $PYTHON -c "
+  # The variables exactly as soilFoam hands them to LIGGGHTS: read from the file itself,
+  # not through foamDictionary, which prints six digits (s 0.0005 instead of 0.00049999961
+  # turns the overlapping lattice into one exactly touching, without contact forces:
+  # a DEM-only run a fifth cheaper than the scene it stands for).
+  vars=$($PYTHON - "$run/coupled/run/CFD/constant/couplingProperties" <<'PY'
 import re, sys
-body = sys.stdin.read()
-body = body[body.index('{') + 1:body.rindex('}')]
-print(' '.join('-var %s %s' % (k, v.strip().strip('\"')) for k, v in re.findall(r'(\w+)\s+([^;]+);', body)))")
+text = open(sys.argv[1]).read()
+body = re.search(r"demVariables\s*\{([^}]*)\}", text).group(1)
+print(" ".join("-var %s %s" % (k, v.strip().strip('"')) for k, v in re.findall(r"(\w+)\s+([^;]+);", body)))
+PY
+)
   mkdir -p "$run/demonly"
   vars=${vars//$run\/coupled/$run\/demonly}
   (cd "$dem" && liggghts -in "$script" -log "$run/demonly/log.liggghts" $vars -var restarted 0 -var restart_file none > "$run.demonly.log" 2>&1) \
