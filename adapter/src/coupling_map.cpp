@@ -48,7 +48,7 @@ void CouplingMap::computeReach(const LocalParticles& local) {
 // The neighbourhood is recomputed only when this rank's particles (with their reach) leave
 // the box recorded last time, on any rank: one flag reduced per step, and then one gather
 // of two boxes per rank.
-void CouplingMap::updateNeighbourhood(const LocalParticles& local) {
+void CouplingMap::updateNeighbourhood() {
   Box mine = Box::none();
   for (const Box& b : reach_) mine.add(b);
   int change = (margin_ < 0 || !recorded_.containsBox(mine)) ? 1 : 0;
@@ -250,7 +250,7 @@ void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells,
   {
     Timers::Scope t(timers, Phase::Exchange);
     computeReach(local);
-    if (size_ > 1) updateNeighbourhood(local);
+    if (size_ > 1) updateNeighbourhood();
     sortToRanks(local);
     receive();
   }

@@ -25,7 +25,10 @@ Description
     instead of creating the particles (README, "Restart").
 
 SourceFiles
-    demCoupling.C
+    demCoupling.C         constructor, sub-cycle, mapping both ways
+    demCouplingSetup.C    couplingProperties, starting LIGGGHTS, interval, mapping
+    demCouplingControl.C  rates, guards, the adaptive interval, coupling log
+    demCouplingIO.C       restart points, end-of-run report
 
 \*---------------------------------------------------------------------------*/
 
@@ -46,6 +49,11 @@ SourceFiles
 #include "soilcfd/locate.hpp"
 #include "soilcfd/timers.hpp"
 #include "soilcfd/void_fraction.hpp"
+
+namespace soilcfd
+{
+struct LiggghtsOptions;  // liggghts_session.h: how LIGGGHTS is started
+}
 
 namespace Foam
 {
@@ -101,6 +109,31 @@ class demCoupling
             const wordList& allowed,
             const std::string& where
         );
+
+        //- The keywords of couplingProperties and minPorosity (fatal if wrong)
+        void checkSettings() const;
+
+        //- The script, its log and demVariables (all digits), and the restart
+        //  variables the script reads (restarted, restart_file)
+        soilcfd::LiggghtsOptions liggghtsOptions
+        (
+            const fileName& restart,
+            const bool resumed
+        ) const;
+
+        //- A restarted run: check the DEM read the state of this time, and take
+        //  back what the adaptive interval had (demRestart/<time>.coupling)
+        void resume(const fileName& restart);
+
+        //- Fixed ('every') or adaptive interval, checked against controlDict;
+        //  the guards. Returns the adaptive settings (defaults if fixed)
+        soilcfd::AdaptiveSettings setUpInterval();
+
+        //- Locator, void fraction model and the particle-cell map
+        void setUpMapping();
+
+        //- What the coupling runs with, in the log
+        void printSetup(const soilcfd::AdaptiveSettings& adaptive) const;
 
         //- Where the DEM state of time `timeName` is kept: demRestart/ in the case
         fileName restartFile(const word& timeName) const;

@@ -85,7 +85,7 @@ class CouplingMap {
   };
 
   void computeReach(const LocalParticles& local);
-  void updateNeighbourhood(const LocalParticles& local);
+  void updateNeighbourhood();  // from reach_, which computeReach has just set
   void sortToRanks(const LocalParticles& local);
   void receive();
   void normalise();
