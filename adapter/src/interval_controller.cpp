@@ -1,5 +1,7 @@
 #include "soilcfd/interval_controller.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 #include <sstream>
 
@@ -56,7 +58,10 @@ IntervalChoice IntervalController::next(const CouplingRates& r, int lastSteps) c
   proportional(r.fluidCourant, s_.fluidCourant, IntervalLimit::FluidCourant);
   proportional(r.forceChange, s_.forceChange, IntervalLimit::ForceChange);
   proportional(r.porosityChange, s_.porosityChange, IntervalLimit::PorosityChange);
-  proportional(r.pressureChange - r.pressureFloor, s_.pressureChange, IntervalLimit::PressureChange);
+  // Accuracy, not stability: cut by at most the growth factor (header)
+  const double pressure = r.pressureChange - r.pressureFloor;
+  if (pressure > 0)
+    limit(std::max(last * s_.pressureChange / pressure, last / s_.growth), IntervalLimit::PressureChange);
   limit(r.entryTime, IntervalLimit::Entry);
   limit(s_.maxTauRatio * r.tauEff, IntervalLimit::TauRatio);
   const int grown = static_cast<int>(std::floor(lastSteps * s_.growth));

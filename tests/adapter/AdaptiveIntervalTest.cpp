@@ -177,6 +177,21 @@ TEST(ChangeFloor, FoundOnlyWhereACutIntervalLeavesTheChangeAsItWas) {
   EXPECT_EQ(resumed.update(40, 0.01), noise.update(40, 0.01));
 }
 
+TEST(AdaptiveInterval, PressureCutsByTheGrowthFactorAtMostStabilityAtOnce) {
+  AdaptiveSettings s;  // growth 1.5, minSteps 10
+  IntervalController c(s, kDt);
+  CouplingRates r = quiet(300);
+  r.pressureChange = 1.0;  // fifty times its limit: proportionally 300 -> 6
+  EXPECT_EQ(c.next(r, 300).steps, 200);
+  EXPECT_EQ(c.next(r, 300).limit, IntervalLimit::PressureChange);
+  r.pressureChange = 0.025;  // a cut by less than 1.5 is taken as it comes: 300 -> 240
+  EXPECT_NEAR(c.next(r, 300).steps, 240, 1);
+  r = quiet(300);
+  r.particleCourant = 10.0;  // twenty times its limit: 300 -> 15 at once
+  EXPECT_EQ(c.next(r, 300).steps, 15);
+  EXPECT_EQ(c.next(r, 300).limit, IntervalLimit::ParticleCourant);
+}
+
 TEST(AdaptiveInterval, PressureLimitsOnlyThePartAboveItsFloor) {
   AdaptiveSettings s;
   s.growth = 100.0;
