@@ -86,7 +86,7 @@ def assess(case, res, log):
     p = json.load(open(os.path.join(res, "parameters.json")))
     rows = coupling_rows(res)
     out = {"steps": len(rows)}
-    text = open(log).read()
+    text = open(log, errors="replace").read()
     bad = lambda x: not math.isfinite(x)
     vals = [float(v) for r in rows for k, v in r.items() if k not in ("limit",) and v not in ("", None)]
     out["nan"] = any(bad(v) for v in vals) or bool(re.search(r"\bnan\b", text, re.I))
@@ -146,7 +146,8 @@ def main():
         else:
             # the run stopped: say why (the solver's or LIGGGHTS' own message)
             # the stage's solver log and the Allrun's own (a later stage may be the one that failed)
-            text = "".join(open(f).read() for f in (log, res + ".log") if os.path.exists(f))
+            # errors="replace": LIGGGHTS may print bytes of its own memory after an error
+            text = "".join(open(f, errors="replace").read() for f in (log, res + ".log") if os.path.exists(f))
             why = [w for w in re.findall(r"ERROR: (?:fix \S+ all couple/soil[^:]*: )?(.+)", text)
                    if not w.startswith("soilFoam did not finish")]
             if any("Did not assign all atoms" in w for w in why):
