@@ -1,7 +1,6 @@
 #include "soilcfd/interval_controller.hpp"
 
 #include <algorithm>
-
 #include <cmath>
 #include <sstream>
 
