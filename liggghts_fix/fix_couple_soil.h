@@ -27,8 +27,8 @@ FixStyle(couple/soil,FixCoupleSoil)
 #include <string>
 
 #include "fix.h"
-#include "soilcfd/drag.hpp"
 #include "soilcfd/formulation.hpp"
+#include "soilcfd/grain_drag.hpp"
 
 namespace LAMMPS_NS {
 
@@ -53,17 +53,15 @@ class FixCoupleSoil : public Fix {
   double memory_usage();
 
   // --- accessed by the coupling session (liggghts_session.cpp) ---
-  void set_fluid_properties(double rho, double mu) { rho_fluid = rho; mu_fluid = mu; }
+  void set_fluid_properties(double rho, double mu) { drag_->setFluid(rho, mu); }
   void begin_subcycle();
   long long drag_law_evaluations() const { return evaluations; }
   long long grain_steps() const { return grainsteps; }
   double step_seconds() const { return stepseconds; }
   int every() const { return every_; }
-  soilcfd::Formulation model() const { return model_; }
-  bool implicit_drag() const { return implicit_; }
-  double gravity_magnitude() const {
-    return sqrt(gravity[0] * gravity[0] + gravity[1] * gravity[1] + gravity[2] * gravity[2]);
-  }
+  soilcfd::Formulation model() const { return drag_->options().model; }
+  bool implicit_drag() const { return drag_->options().implicit; }
+  double gravity_magnitude() const { return drag_->gravityMagnitude(); }
   const std::string &command() const { return command_; }
   double *fluid_data() { return fluid ? fluid[0] : nullptr; }
   const double *drag_data() const { return record ? record[0] : nullptr; }
@@ -71,25 +69,16 @@ class FixCoupleSoil : public Fix {
 
  private:
   void apply(bool accumulate);
-  void evaluate_drag(int i, double slip);
+  soilcfd::Grain grain(int i) const;
   void left_box(int i, int axis);
-  void warn_explicit(int i, double beta, double n);
-  double slip_window(int i, double d, double n, double slip, double beta) const;
+  void warn_explicit(int i);
   [[noreturn]] void fail(const std::string &msg);
 
   int every_;                         // DEM steps per CFD step
-  soilcfd::Formulation model_;        // A or B (formulation.hpp)
-  std::unique_ptr<soilcfd::DragLaw> drag_;
-  std::string drag_name;
-  bool buoyancy_;                     // add -rho_f V g (and -V grad p' in model A)
-  bool implicit_;                     // backward-Euler half-kick factor on the drag
-  bool continuity_;                   // fluid velocity answers the particle's change (apply())
+  std::unique_ptr<soilcfd::GrainDrag> drag_;  // the per-grain physics (adapter, grain_drag.hpp)
   bool warned_explicit;               // warn_explicit() said it already
-  double slip_tol;                    // drag law re-evaluated once the force would change by this (slip_window())
   std::string command_;
 
-  double rho_fluid, mu_fluid;         // set by soilFoam from transportProperties
-  double gravity[3];
   double **fluid;                     // per atom: soilcfd::FluidRecord (written by the adapter)
   double **record;                    // per atom: soilcfd::DragRecord (sums, sub-cycle constants)
   double **forcerows;                 // per atom: &record[i][ForceX], drag + buoyancy of the last

@@ -4,12 +4,14 @@
 
 #include "liggghts_session.h"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <map>
 
 #include "atom.h"
+#include "domain.h"
 #include "fix.h"
 #include "fix_couple_soil.h"
 #include "input.h"
@@ -135,7 +137,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     LAMMPS_NS::Atom *atom = lmp_->atom;
     p.count = atom->nlocal;
     if (p.count > 0) {
-      p.x = atom->x[0];
+      p.x = wrappedPositions();
       p.v = atom->v[0];
       p.radius = atom->radius;
       p.mass = atom->rmass;
@@ -155,6 +157,36 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     if (u->ntimestep == 0) return;
     u->atime = static_cast<double>(u->ntimestep) * u->dt;
     u->atimestep = u->ntimestep;
+  }
+
+  // Positions as the fluid sees them. A grain that crossed a periodic face stays outside
+  // LIGGGHTS' box until its next re-neighbouring (its neighbour lists refer to it there, so
+  // it cannot be moved in place); the coupling maps its image inside the box instead, so it
+  // keeps its drag and buoyancy. Without periodic axes, or with every grain inside, the
+  // DEM's own array.
+  const double *wrappedPositions() {
+    LAMMPS_NS::Atom *atom = lmp_->atom;
+    LAMMPS_NS::Domain *domain = lmp_->domain;
+    const int n = atom->nlocal;
+    double **x = atom->x;
+    bool outside = false;
+    for (int k = 0; k < 3 && !outside; k++) {
+      if (!domain->periodicity[k]) continue;
+      for (int i = 0; i < n; i++)
+        if (x[i][k] < domain->boxlo[k] || x[i][k] >= domain->boxhi[k]) { outside = true; break; }
+    }
+    if (!outside) return x[0];
+    wrapped_.assign(x[0], x[0] + 3 * static_cast<std::size_t>(n));
+    for (int k = 0; k < 3; k++) {
+      if (!domain->periodicity[k]) continue;
+      const double lo = domain->boxlo[k], length = domain->prd[k];
+      for (int i = 0; i < n; i++) {
+        double &xi = wrapped_[3 * static_cast<std::size_t>(i) + k];
+        xi -= std::floor((xi - lo) / length) * length;
+        if (xi >= lo + length) xi = lo;  // round-off of a grain just below lo
+      }
+    }
+    return wrapped_.data();
   }
 
   // Runs `command` with LIGGGHTS' screen output to the log only (quietDem on).
@@ -177,6 +209,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   LAMMPS_NS::FixCoupleSoil *fix_ = nullptr;
   FILE *devnull_ = nullptr;
   bool setupNeeded_ = false;
+  std::vector<double> wrapped_;  // wrappedPositions()
 };
 
 }  // namespace

@@ -66,8 +66,8 @@ progressLine progress(runTime);
 Info<< "Starting LIGGGHTS (constant/couplingProperties)\n" << endl;
 demCoupling coupling(mesh, rho, nu);
 
-// Particles at the start: porosity, and the fluid state they see in the first sub-cycle
-coupling.initialise(porosity, U, p);
+// Particles at the start: porosity
+coupling.initialise(porosity, p);
 porosity.oldTime() = porosity;
 
 // Superficial volumetric flux n U . S
@@ -76,6 +76,10 @@ surfaceScalarField phi
     IOobject("phi", runTime.timeName(), mesh, IOobject::READ_IF_PRESENT, IOobject::AUTO_WRITE),
     fvc::interpolate(porosity)*fvc::flux(U)
 );
+
+// The fluid state the particles see in the first sub-cycle (on a restart, from the fluxes
+// read, as the uninterrupted run had it)
+coupling.sampleFluid(phi, porosity, p);
 
 // Model A puts n in front of grad p and in the viscous term; B does not.
 const bool modelA = (coupling.formulation() == soilcfd::Formulation::A);

@@ -143,19 +143,13 @@ void Foam::demCoupling::mapToCells
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
-void Foam::demCoupling::initialise
-(
-    volScalarField& n,
-    const volVectorField& U,
-    const volScalarField& p
-)
+void Foam::demCoupling::initialise(volScalarField& n, const volScalarField& p)
 {
     {
         soilcfd::Timers::Scope t(timers_, soilcfd::Phase::DEM);
         dem_->prepare();
     }
     mapToCells(n, nullptr, nullptr);
-    sampleFluid(U, n, p);
     // The adaptive interval's pressure change compares with the field of the step before:
     // at a restart that is the field read, as the uninterrupted run had it.
     pressureBefore_ = p.primitiveField();
@@ -191,14 +185,19 @@ void Foam::demCoupling::evolve
 
 void Foam::demCoupling::sampleFluid
 (
-    const volVectorField& U,
+    const surfaceScalarField& phi,
     const volScalarField& n,
     const volScalarField& p
 )
 {
     soilcfd::LocalParticles local = dem_->particles();
     soilcfd::FluidFields fields;
-    fields.U = reinterpret_cast<const double*>(U.primitiveField().cdata());
+    tmp<volVectorField> U;
+    {
+        soilcfd::Timers::Scope t(timers_, soilcfd::Phase::Forces);
+        U = fvc::reconstruct(phi)/n;
+    }
+    fields.U = reinterpret_cast<const double*>(U().primitiveField().cdata());
     fields.porosity = n.primitiveField().cdata();
 
     // Only model A's particles feel grad p' (in Pa/m): skip it for B.

@@ -169,13 +169,9 @@ public:
 
     // Member Functions
 
-        //- Porosity of the initial packing and the fluid state it sees first
-        void initialise
-        (
-            volScalarField& n,
-            const volVectorField& U,
-            const volScalarField& p
-        );
+        //- Porosity of the initial packing (then sampleFluid: the fluid state
+        //  it sees first)
+        void initialise(volScalarField& n, const volScalarField& p);
 
         //- Adaptive coupling: the first CFD step is the interval the controller had
         //  chosen (on a restart, the one chosen at the restart time)
@@ -184,10 +180,14 @@ public:
         //- One DEM sub-cycle, then particles -> cells
         void evolve(volScalarField& n, volVectorField& F, volScalarField& K);
 
-        //- Cells -> particles: fluid state frozen for the next sub-cycle
+        //- Cells -> particles: fluid state frozen for the next sub-cycle. The
+        //  velocity is the one the face fluxes carry, reconstruct(phi)/n: where
+        //  the porosity jumps (a bed's surface, its layers) the cell-centre U of
+        //  the momentum equation differs from it by up to tens of percent, and
+        //  the grains there would get a drag that no flux supports.
         void sampleFluid
         (
-            const volVectorField& U,
+            const surfaceScalarField& phi,
             const volScalarField& n,
             const volScalarField& p
         );

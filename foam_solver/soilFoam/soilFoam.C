@@ -20,7 +20,8 @@ Description
         1. LIGGGHTS advances `every` steps with the fluid frozen at t_n;
         2. particles -> cells: porosity, drag, K (adapter: locate, void fraction);
         3. PIMPLE solve to t_n+1 (outer iterations on request);
-        4. cells -> particles: U, n, grad p for the next sub-cycle.
+        4. cells -> particles: U (from the face fluxes), n, grad p for the next
+           sub-cycle.
 
 Usage
     soilFoam [-case dir]            serial
@@ -76,7 +77,7 @@ int main(int argc, char *argv[])
         }
 
         // 4. cells -> particles
-        coupling.sampleFluid(U, porosity, p);
+        coupling.sampleFluid(phi, porosity, p);
 
         // 5. rates and guards; the next CFD step (adaptive coupling)
         coupling.control(runTime, U, porosity, p);

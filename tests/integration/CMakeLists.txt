@@ -67,3 +67,12 @@ set_tests_properties(cloud_churn PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" L
 # speaks at every 300; adaptive consolidation meets issue 3's targets (adaptive_coupling.sh)
 add_test(NAME adaptive_coupling COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/adaptive_coupling.sh ${OUT}/adaptive)
 set_tests_properties(adaptive_coupling PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
+
+# A layered bed of frozen grains under seepage: every layer's drag is the closure's at its own
+# porosity and flux, within 1 % at dt_DEM/tau_eff ~ 1e-3 and 0.1 % at ~ 1 (layered_bed.sh).
+add_test(NAME layered_bed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/layered_bed.sh ${OUT}/layered-bed)
+set_tests_properties(layered_bed PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
+# Grains crossing the faces of a fully periodic box keep their drag at every coupling step,
+# whatever LIGGGHTS' neighbour schedule (periodic_box.sh).
+add_test(NAME periodic_box COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/periodic_box.sh ${OUT}/periodic-box)
+set_tests_properties(periodic_box PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)

@@ -22,11 +22,13 @@ struct FluidRecord {
 // the mean drag of the sub-cycle before (how fast the exchanged force changes:
 // coupling_rates.hpp). The rest is the fix's own, set from the fluid state once per
 // sub-cycle: the fluid velocity less the continuity correction's offset W and its gain,
-// u* - v = W - Gain v (Gain = 0: not in the fluid); the buoyancy force; the slip, beta and
-// slip window of the drag law's last evaluation (slip_tol); the last step's fluid force.
+// u* - v = W - Gain v (Gain = 0: not in the fluid); the buoyancy force; the slip, beta,
+// implicit lag factor and slip window of the drag law's last evaluation (slip_tol); the
+// last step's drag and fluid force (drag + buoyancy). Beta is the closure's coefficient
+// (the law's times the formulation's factor) whatever the integration. grain_drag.hpp.
 struct DragRecord {
-  enum : int { Fx, Fy, Fz, Beta, Wx, Wy, Wz, Gain, Bx, By, Bz, CacheSlip, CacheBeta, CacheWindow,
-               ForceX, ForceY, ForceZ, LastFx, LastFy, LastFz, size };
+  enum : int { Fx, Fy, Fz, Beta, Wx, Wy, Wz, Gain, Bx, By, Bz, CacheSlip, CacheBeta, CacheLag,
+               CacheWindow, DragX, DragY, DragZ, ForceX, ForceY, ForceZ, LastFx, LastFy, LastFz, size };
 };
 
 struct LocalParticles {

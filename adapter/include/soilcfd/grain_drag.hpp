@@ -1,0 +1,111 @@
+#pragma once
+// The fluid force on one grain, as the DEM applies it: host-free, so that it is unit-tested
+// without LIGGGHTS. The fix couple/soil holds one GrainDrag and calls, per grain, begin()
+// once per sub-cycle (the fluid state is new) and step() at every DEM step. Both work on the
+// grain's FluidRecord (written by the adapter) and DragRecord (dem_engine.hpp).
+//
+// Per DEM step the drag is F = beta (u* - v), with u* the fluid velocity frozen over the
+// sub-cycle less the continuity correction (begin()). Implicit drag integrates it with
+// velocity Verlet's half-kick so that it neither overshoots the fluid velocity nor loses
+// its steady state:
+//
+//   F_new = (1 - theta) beta (u* - v) + theta F_last,   theta = k / (1 + k),
+//   k = beta Gain dt / (2 m)
+//
+// The backward-Euler half-kick v' = v + dt/(2m) (F' + F_other) with F' = beta (u* - v')
+// gives F' = (1 - theta) beta (u* - v) - theta F_other. At any steady state the other
+// forces on the grain balance the drag, F_other = -F_last, which is the form above; and
+// with it a grain whose velocity does not change (resting on its contacts, frozen, or at
+// its terminal velocity) receives exactly beta (u* - v), whatever dt m / beta is. Scaling
+// beta alone by 1/(1 + k) instead would leave a resting grain with beta (u* - v)/(1 + k).
+// With a stiff contact as well it stays bounded where scaling beta alone diverges (from
+// dt/tau_eff = 20 at omega dt = 0.6; tests/adapter/GrainDragTest.cpp).
+#include <cmath>
+#include <memory>
+
+#include "soilcfd/dem_engine.hpp"
+#include "soilcfd/drag.hpp"
+#include "soilcfd/formulation.hpp"
+
+namespace soilcfd {
+
+struct GrainDragOptions {
+  Formulation model = Formulation::B;
+  bool buoyancy = true;    // add -rho_f V g (and -V grad p' in model A)
+  bool implicit = true;    // the integration above; explicit F = beta (u* - v) otherwise
+  bool continuity = true;  // u* answers the grain's own change of velocity (begin())
+  double slipTol = 1e-3;   // drag law re-evaluated once the force would change by this (window())
+};
+
+// One grain as the DEM holds it.
+struct Grain {
+  double diameter;  // [m]
+  double mass;      // [kg]
+  const double* v;  // velocity, 3 components [m/s]
+};
+
+class GrainDrag {
+ public:
+  enum Flags : unsigned { Evaluated = 1u, ExplicitUnstable = 2u };
+
+  GrainDrag(std::unique_ptr<DragLaw> law, const GrainDragOptions& options);
+
+  void setFluid(double rhoFluid, double mu) { rho_ = rhoFluid; mu_ = mu; }
+  void setGravity(const double g[3]);
+  const GrainDragOptions& options() const { return options_; }
+  double gravityMagnitude() const { return gravityMagnitude_; }
+  const DragLaw& law() const { return *law_; }
+
+  // The fluid state is new: keeps the sub-cycle's mean drag (summed over `stepsSummed`
+  // steps) as the last one, clears the sums and works out what stays fixed over the
+  // sub-cycle. A grain outside the fluid (Cell 0) gets no force.
+  void begin(const double* fluid, double* record, const Grain& grain, int stepsSummed) const;
+
+  static bool inFluid(const double* record) { return record[DragRecord::Gain] != 0.0; }
+
+  // One DEM step of a grain in the fluid: writes drag + buoyancy to `force` (and to the
+  // record's last force), and adds the drag to the sums if `accumulate`. Returns Flags.
+  inline unsigned step(const double* fluid, double* record, const Grain& grain, double dt, bool accumulate,
+                       double force[3]) const;
+
+  // Drag coefficient the DEM step uses at this porosity and slip: the law's times the
+  // formulation's factor.
+  double beta(const Grain& grain, double porosity, double slip) const;
+
+ private:
+  unsigned evaluate(const double* fluid, double* record, const Grain& grain, double slip, double dt) const;
+  double window(const Grain& grain, double porosity, double slip, double beta) const;
+
+  std::unique_ptr<DragLaw> law_;
+  GrainDragOptions options_;
+  double rho_ = 0.0, mu_ = 0.0;
+  double gravity_[3] = {0.0, 0.0, 0.0};
+  double gravityMagnitude_ = 0.0;
+};
+
+// Hot path, inline: a square root, a few multiplications and the record's cache lines.
+inline unsigned GrainDrag::step(const double* fluid, double* r, const Grain& grain, double dt, bool accumulate,
+                                double force[3]) const {
+  const double gain = r[DragRecord::Gain];
+  double ur[3];
+  for (int k = 0; k < 3; ++k) ur[k] = r[DragRecord::Wx + k] - gain * grain.v[k];
+  const double slip = std::sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
+  unsigned flags = 0;
+  if (!(std::fabs(slip - r[DragRecord::CacheSlip]) <= r[DragRecord::CacheWindow]))
+    flags = evaluate(fluid, r, grain, slip, dt);
+  const double beta = r[DragRecord::CacheBeta];
+  const double lag = r[DragRecord::CacheLag];
+  const double now = (1.0 - lag) * beta;
+  for (int k = 0; k < 3; ++k) {
+    const double fd = now * ur[k] + lag * r[DragRecord::DragX + k];
+    r[DragRecord::DragX + k] = fd;
+    const double total = fd + r[DragRecord::Bx + k];
+    force[k] = total;
+    r[DragRecord::ForceX + k] = total;
+    if (accumulate) r[DragRecord::Fx + k] += fd;
+  }
+  if (accumulate) r[DragRecord::Beta] += beta;
+  return flags;
+}
+
+}  // namespace soilcfd
