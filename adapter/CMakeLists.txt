@@ -18,3 +18,7 @@ foreach(f ${ADAPTER_FILES})
     message(FATAL_ERROR "adapter/ must stay free of host headers: ${f}: ${hostIncludes}")
   endif()
 endforeach()
+
+# The README's keyword tables, written from the declarations (settings.hpp).
+add_executable(settings_doc tools/settings_doc.cpp)
+target_link_libraries(settings_doc PRIVATE soilcfd_adapter)

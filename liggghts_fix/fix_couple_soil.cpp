@@ -18,25 +18,11 @@
 #include "update.h"
 #include "soilcfd/dem_engine.hpp"
 #include "soilcfd/errors.hpp"
+#include "soilcfd/settings.hpp"
 
 using namespace LAMMPS_NS;
 using soilcfd::DragRecord;
 using soilcfd::FluidRecord;
-
-namespace {
-
-const char *const kUsage =
-    "allowed keywords: every N (DEM steps per CFD step, integer >= 1, default 100), "
-    "model A|B (default B), drag NAME (default difelice), buoyancy yes|no (default yes), "
-    "implicit yes|no (default yes), continuity yes|no (default yes), slip_tol X (default 1e-3)";
-
-bool parse_yes_no(const char *value, bool &out) {
-  if (strcmp(value, "yes") == 0) { out = true; return true; }
-  if (strcmp(value, "no") == 0) { out = false; return true; }
-  return false;
-}
-
-}  // namespace
 
 /* ---------------------------------------------------------------------- */
 
@@ -45,50 +31,31 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   every_(100), warned_explicit(false),
   fluid(NULL), record(NULL), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false)
 {
-  soilcfd::GrainDragOptions opt;
-  std::string drag_name = "difelice";
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
   command_ = "fix " + command_;
 
   if (igroup != 0)
     fail("group must be 'all': every particle occupies pore volume and feels the fluid");
 
+  // The keywords, their kinds, ranges and defaults are declared once (adapter/src/settings_fix.cpp).
+  const soilcfd::SettingTable &table = soilcfd::fixCoupleSoilSettings();
+  std::vector<std::pair<std::string, std::string>> given;
   for (int iarg = 3; iarg < narg; iarg += 2) {
-    const char *key = arg[iarg];
     if (iarg + 1 >= narg)
-      fail(std::string("keyword '") + key + "' needs a value; " + kUsage);
-    const char *value = arg[iarg + 1];
-    if (strcmp(key, "every") == 0) {
-      char *end = NULL;
-      long n = strtol(value, &end, 10);
-      if (*end != '\0' || n < 1 || n > 1000000)
-        fail(std::string("every '") + value + "': expected an integer >= 1 (DEM steps per CFD step)");
-      every_ = static_cast<int>(n);
-    } else if (strcmp(key, "model") == 0) {
-      try { opt.model = soilcfd::parseFormulation(value, command_ + ": model"); }
-      catch (const soilcfd::ConfigError &e) { fail(e.what()); }
-    } else if (strcmp(key, "drag") == 0) {
-      drag_name = value;
-    } else if (strcmp(key, "buoyancy") == 0) {
-      if (!parse_yes_no(value, opt.buoyancy))
-        fail(std::string("buoyancy '") + value + "': allowed: yes, no");
-    } else if (strcmp(key, "slip_tol") == 0) {
-      char *end = NULL;
-      opt.slipTol = strtod(value, &end);
-      if (*end != '\0' || !(opt.slipTol >= 0.0 && opt.slipTol < 0.1))
-        fail(std::string("slip_tol '") + value + "': expected a number in [0, 0.1) (relative slip change; 0 = every step)");
-    } else if (strcmp(key, "continuity") == 0) {
-      if (!parse_yes_no(value, opt.continuity))
-        fail(std::string("continuity '") + value + "': allowed: yes, no");
-    } else if (strcmp(key, "implicit") == 0) {
-      if (!parse_yes_no(value, opt.implicit))
-        fail(std::string("implicit '") + value + "': allowed: yes, no");
-    } else {
-      fail(std::string("unknown keyword '") + key + "'; " + kUsage);
-    }
+      fail(std::string("keyword '") + arg[iarg] + "' needs a value; " + table.allowedList());
+    given.emplace_back(arg[iarg], arg[iarg + 1]);
   }
   try {
-    drag_.reset(new soilcfd::GrainDrag(soilcfd::DragRegistry::instance().create(drag_name, command_ + ": drag"), opt));
+    const soilcfd::Settings set = table.parse(given, command_);
+    every_ = static_cast<int>(set.integer("every"));
+    soilcfd::GrainDragOptions opt;
+    opt.model = soilcfd::parseFormulation(set.text("model"), command_ + ": model");
+    opt.buoyancy = set.flag("buoyancy");
+    opt.implicit = set.flag("implicit");
+    opt.continuity = set.flag("continuity");
+    opt.slipTol = set.real("slip_tol");
+    drag_.reset(new soilcfd::GrainDrag(
+        soilcfd::DragRegistry::instance().create(set.text("drag"), command_ + ": drag"), opt));
   } catch (const soilcfd::ConfigError &e) { fail(e.what()); }
 
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -128,7 +95,8 @@ int FixCoupleSoil::setmask()
 
 void FixCoupleSoil::fail(const std::string &msg)
 {
-  const std::string full = command_ + ": " + msg;
+  // Messages from the adapter already start with the command they were given.
+  const std::string full = msg.compare(0, command_.size(), command_) == 0 ? msg : command_ + ": " + msg;
   // error->all prints to LIGGGHTS' screen and log; during soilFoam's quiet runs the screen
   // is not the terminal, so the message goes to stderr too.
   if (comm->me == 0 && screen != stdout) fprintf(stderr, "ERROR: %s\n", full.c_str());

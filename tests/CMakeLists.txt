@@ -2,6 +2,7 @@ find_package(GTest REQUIRED)
 file(GLOB UNIT_TESTS CONFIGURE_DEPENDS adapter/*.cpp)
 add_executable(adapter_tests ${UNIT_TESTS})
 target_link_libraries(adapter_tests PRIVATE soilcfd::adapter GTest::gtest)
+target_compile_definitions(adapter_tests PRIVATE SOILCFD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 include(GoogleTest)
 gtest_discover_tests(adapter_tests PROPERTIES LABELS unit)
 # The point-to-point exchange on 3 ranks against the serial mapping (ParallelExchangeTest).

@@ -21,6 +21,9 @@ expect_error() {
   if [ $rc -eq 0 ]; then
     echo "FAIL $name: soilFoam exited 0"; failures=$((failures + 1)); return
   fi
+  if grep -qE 'sigHandler|^#[0-9]+  ' "$run/CFD/log.soilFoam"; then  # OpenFOAM's stack trace
+    echo "FAIL $name: crashed with a stack trace"; failures=$((failures + 1)); return
+  fi
   for pattern in "$@"; do
     if ! grep -qF -- "$pattern" "$run/CFD/log.soilFoam"; then
       echo "FAIL $name: message lacks '$pattern'"; sed -n '/ERROR\|FATAL/,+4p' "$run/CFD/log.soilFoam" | head -8
@@ -37,7 +40,26 @@ expect_error unknown_fix_keyword \
   "fix cfd all couple/soil" "unknown keyword 'dragg'" "allowed keywords: every N"
 expect_error malformed_every \
   "sed -i 's/couple\/soil every \${every}/couple\/soil every ten/' $script" \
-  "every 'ten'" "integer >= 1"
+  "every 'ten'" "expected an integer in [1, 1000000]"
+fix_edit() { echo "sed -i 's/couple\/soil every \${every}/couple\/soil every \${every} $1/' $script"; }
+expect_error fix_slip_tol_nan "$(fix_edit 'slip_tol nan')" \
+  "slip_tol 'nan': expected a finite number in [0, 0.1)"
+expect_error fix_slip_tol_inf "$(fix_edit 'slip_tol inf')" \
+  "slip_tol 'inf': expected a finite number in [0, 0.1)"
+expect_error fix_slip_tol_negative "$(fix_edit 'slip_tol -1e-3')" \
+  "slip_tol '-1e-3': expected a finite number in [0, 0.1)"
+expect_error fix_every_zero \
+  "sed -i 's/couple\/soil every \${every}/couple\/soil every 0/' $script" \
+  "every '0': expected an integer in [1, 1000000]"
+expect_error fix_every_real \
+  "sed -i 's/couple\/soil every \${every}/couple\/soil every 1e2/' $script" \
+  "every '1e2': expected an integer in [1, 1000000]"
+expect_error fix_keyword_twice "$(fix_edit 'every 50')" \
+  "keyword 'every' is given twice; give it once"
+expect_error fix_keyword_without_value "sed -i 's/implicit \${implicit}$/implicit \${implicit} slip_tol/' $script" \
+  "keyword 'slip_tol' needs a value" "allowed keywords: every N"
+expect_error fix_bad_switch "$(fix_edit 'continuity 1')" \
+  "continuity '1': expected yes or no"
 expect_error unknown_model \
   "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \

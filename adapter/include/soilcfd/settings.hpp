@@ -1,0 +1,105 @@
+#pragma once
+// Every keyword a user writes is declared once, here in the adapter: its name, kind, range,
+// default, unit and one line of documentation. Parsing, validation, the "allowed" lists of
+// the messages and the keyword tables of the README all come from that declaration
+// (SettingTable::markdown; tests/adapter/SettingsTest.cpp fails when README and declaration
+// differ). A table is registered by name, so the documentation tool finds every table.
+#include <functional>
+#include <limits>
+#include <map>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace soilcfd {
+
+enum class SettingKind { Integer, Real, Switch, Choice, Text, Dictionary };
+
+// Allowed values of a choice with a few words each; a function, so that a registry's names
+// are read when asked (every model registered by then).
+using ChoiceList = std::function<std::vector<std::pair<std::string, std::string>>()>;
+
+struct Setting {
+  std::string name;
+  SettingKind kind = SettingKind::Text;
+  std::string defaultValue;  // as the user would write it; empty: required (or none)
+  std::string unit;          // SI unit, empty when dimensionless
+  std::string doc;           // one line
+  double lo = -std::numeric_limits<double>::infinity();
+  double hi = std::numeric_limits<double>::infinity();
+  bool loOpen = false, hiOpen = false;  // (lo, ... or ..., hi)
+  ChoiceList values;                    // Choice: allowed values with a few words each
+  std::vector<std::string> switchWords = {"yes", "no"};  // Switch: as documented
+  bool required = false;
+};
+
+// Declaration helpers, so that a table reads as a list.
+Setting integerSetting(std::string name, std::string def, double lo, double hi, std::string unit, std::string doc);
+Setting realSetting(std::string name, std::string def, double lo, double hi, bool loOpen, bool hiOpen,
+                    std::string unit, std::string doc);
+Setting switchSetting(std::string name, std::string def, std::string doc,
+                      std::vector<std::string> words = {"yes", "no"});
+Setting choiceSetting(std::string name, std::string def, std::vector<std::pair<std::string, std::string>> values,
+                      std::string doc);
+Setting choiceSetting(std::string name, std::string def, ChoiceList values, std::string doc);
+Setting textSetting(std::string name, std::string def, std::string doc, bool required = false);
+Setting dictionarySetting(std::string name, std::string doc);
+
+// The values of one table as read: every declared setting has one (given or default).
+class Settings {
+ public:
+  bool given(const std::string& name) const { return given_.count(name) != 0; }
+  long long integer(const std::string& name) const;
+  double real(const std::string& name) const;
+  bool flag(const std::string& name) const;
+  const std::string& text(const std::string& name) const;  // Choice and Text
+
+ private:
+  friend class SettingTable;
+  const std::string& raw(const std::string& name) const;
+  std::map<std::string, std::string> values_;
+  std::map<std::string, bool> given_;
+};
+
+class SettingTable {
+ public:
+  // `name` is how the user knows the table: "fix couple/soil", "constant/couplingProperties".
+  SettingTable(std::string name, std::vector<Setting> settings);
+
+  const std::string& name() const { return name_; }
+  const std::vector<Setting>& settings() const { return settings_; }
+  const Setting* find(const std::string& keyword) const;
+
+  // Reads keyword/value pairs in the order given. Throws ConfigError, its message starting
+  // with `where` (the file or command), for an unknown keyword, one given twice, a value that
+  // is not of the setting's kind (NaN and infinity are never numbers here) or out of its
+  // range, and a required one missing. Dictionary settings are checked by name only.
+  Settings parse(const std::vector<std::pair<std::string, std::string>>& given, const std::string& where) const;
+
+  // "allowed keywords: every (integer in [1, 1000000], default 100), ..."
+  std::string allowedList() const;
+  // What a value of this setting must be: "an integer in [1, 1000000]", "yes or no", ...
+  static std::string expected(const Setting& s);
+  // The README's table of this table's keywords.
+  std::string markdown() const;
+
+ private:
+  std::string name_;
+  std::vector<Setting> settings_;
+};
+
+// Every declared table, by name (each declaring file registers its own).
+std::map<std::string, const SettingTable*>& settingTables();
+struct SettingTableRegistrar {
+  explicit SettingTableRegistrar(const SettingTable& table) { settingTables()[table.name()] = &table; }
+};
+
+// The README's tables between "<!-- settings: NAME -->" and "<!-- end settings -->" made
+// anew from the declarations; the rest of the text unchanged. Throws ConfigError for a
+// marker naming no table.
+std::string updateSettingsBlocks(const std::string& text);
+
+// The tables themselves (adapter/src/settings_*.cpp).
+const SettingTable& fixCoupleSoilSettings();
+
+}  // namespace soilcfd

@@ -1,0 +1,281 @@
+#include "soilcfd/settings.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <set>
+#include <sstream>
+
+#include "soilcfd/errors.hpp"
+
+namespace soilcfd {
+
+// ---- declaration helpers ----
+
+namespace {
+Setting declared(std::string name, SettingKind kind, std::string def, std::string unit, std::string doc) {
+  Setting s;
+  s.name = std::move(name);
+  s.kind = kind;
+  s.defaultValue = std::move(def);
+  s.unit = std::move(unit);
+  s.doc = std::move(doc);
+  return s;
+}
+}  // namespace
+
+Setting integerSetting(std::string name, std::string def, double lo, double hi, std::string unit, std::string doc) {
+  Setting s = declared(std::move(name), SettingKind::Integer, std::move(def), std::move(unit), std::move(doc));
+  s.lo = lo;
+  s.hi = hi;
+  return s;
+}
+
+Setting realSetting(std::string name, std::string def, double lo, double hi, bool loOpen, bool hiOpen,
+                    std::string unit, std::string doc) {
+  Setting s = declared(std::move(name), SettingKind::Real, std::move(def), std::move(unit), std::move(doc));
+  s.lo = lo;
+  s.hi = hi;
+  s.loOpen = loOpen;
+  s.hiOpen = hiOpen;
+  return s;
+}
+
+Setting switchSetting(std::string name, std::string def, std::string doc, std::vector<std::string> words) {
+  Setting s = declared(std::move(name), SettingKind::Switch, std::move(def), "", std::move(doc));
+  s.switchWords = std::move(words);
+  return s;
+}
+
+Setting choiceSetting(std::string name, std::string def, std::vector<std::pair<std::string, std::string>> values,
+                      std::string doc) {
+  return choiceSetting(std::move(name), std::move(def), ChoiceList([values] { return values; }), std::move(doc));
+}
+
+Setting choiceSetting(std::string name, std::string def, ChoiceList values, std::string doc) {
+  Setting s = declared(std::move(name), SettingKind::Choice, std::move(def), "", std::move(doc));
+  s.values = std::move(values);
+  return s;
+}
+
+Setting textSetting(std::string name, std::string def, std::string doc, bool required) {
+  Setting s = declared(std::move(name), SettingKind::Text, std::move(def), "", std::move(doc));
+  s.required = required;
+  return s;
+}
+
+Setting dictionarySetting(std::string name, std::string doc) {
+  return declared(std::move(name), SettingKind::Dictionary, "", "", std::move(doc));
+}
+
+// ---- reading ----
+
+namespace {
+
+std::string number(double x) {
+  std::ostringstream os;
+  os.precision(12);
+  os << x;
+  return os.str();
+}
+
+bool parseInteger(const std::string& text, long long& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtoll(text.c_str(), &end, 10);
+  return errno == 0 && *end == '\0';
+}
+
+bool parseReal(const std::string& text, double& out) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  errno = 0;
+  out = std::strtod(text.c_str(), &end);
+  return *end == '\0' && std::isfinite(out) && errno != ERANGE;
+}
+
+bool inRange(const Setting& s, double x) {
+  const bool aboveLo = s.loOpen ? x > s.lo : x >= s.lo;
+  const bool belowHi = s.hiOpen ? x < s.hi : x <= s.hi;
+  return aboveLo && belowHi;
+}
+
+int switchValue(const std::string& word) {
+  static const std::set<std::string> yes = {"yes", "on", "true"}, no = {"no", "off", "false"};
+  if (yes.count(word)) return 1;
+  if (no.count(word)) return 0;
+  return -1;
+}
+
+std::string choiceList(const Setting& s, bool withWords) {
+  std::string list;
+  for (const auto& [value, words] : s.values()) {
+    if (!list.empty()) list += withWords ? ", " : "|";
+    list += value;
+    if (withWords && !words.empty()) list += " (" + words + ")";
+  }
+  return list;
+}
+
+}  // namespace
+
+std::string SettingTable::expected(const Setting& s) {
+  switch (s.kind) {
+    case SettingKind::Integer:
+    case SettingKind::Real: {
+      const bool integer = s.kind == SettingKind::Integer;
+      std::string what = integer ? "an integer" : "a finite number";
+      const bool hasLo = std::isfinite(s.lo), hasHi = std::isfinite(s.hi);
+      if (hasLo && hasHi)
+        what += std::string(" in ") + (s.loOpen ? "(" : "[") + number(s.lo) + ", " + number(s.hi) + (s.hiOpen ? ")" : "]");
+      else if (hasLo)
+        what += std::string(s.loOpen ? " > " : " >= ") + number(s.lo);
+      else if (hasHi)
+        what += std::string(s.hiOpen ? " < " : " <= ") + number(s.hi);
+      return what;
+    }
+    case SettingKind::Switch:
+      return s.switchWords[0] + " or " + s.switchWords[1];
+    case SettingKind::Choice:
+      return "one of " + choiceList(s, true);
+    case SettingKind::Text:
+      return "a word or a quoted string";
+    case SettingKind::Dictionary:
+      return "a sub-dictionary { ... }";
+  }
+  return "";
+}
+
+SettingTable::SettingTable(std::string name, std::vector<Setting> settings)
+    : name_(std::move(name)), settings_(std::move(settings)) {}
+
+const Setting* SettingTable::find(const std::string& keyword) const {
+  for (const Setting& s : settings_)
+    if (s.name == keyword) return &s;
+  return nullptr;
+}
+
+std::string SettingTable::allowedList() const {
+  std::string list;
+  for (const Setting& s : settings_) {
+    if (!list.empty()) list += ", ";
+    list += s.name;
+    switch (s.kind) {
+      case SettingKind::Integer: list += " N"; break;
+      case SettingKind::Real: list += " X"; break;
+      case SettingKind::Switch: list += " " + s.switchWords[0] + "|" + s.switchWords[1]; break;
+      case SettingKind::Choice: list += " " + choiceList(s, false); break;
+      case SettingKind::Text: list += " NAME"; break;
+      case SettingKind::Dictionary: list += " { }"; break;
+    }
+    if (!s.defaultValue.empty()) list += " (default " + s.defaultValue + ")";
+  }
+  return "allowed keywords: " + list;
+}
+
+Settings SettingTable::parse(const std::vector<std::pair<std::string, std::string>>& given,
+                             const std::string& where) const {
+  Settings out;
+  for (const Setting& s : settings_) out.values_[s.name] = s.defaultValue;
+  for (const auto& [key, value] : given) {
+    const Setting* s = find(key);
+    if (!s) throw ConfigError(where + ": unknown keyword '" + key + "'; " + allowedList());
+    if (out.given(key))
+      throw ConfigError(where + ": keyword '" + key + "' is given twice; give it once");
+    const std::string bad = where + ": " + key + " '" + value + "': expected " + expected(*s) + " (" + s->doc + ")";
+    switch (s->kind) {
+      case SettingKind::Integer: {
+        long long n = 0;
+        if (!parseInteger(value, n) || !inRange(*s, static_cast<double>(n))) throw ConfigError(bad);
+        break;
+      }
+      case SettingKind::Real: {
+        double x = 0.0;
+        if (!parseReal(value, x) || !inRange(*s, x)) throw ConfigError(bad);
+        break;
+      }
+      case SettingKind::Switch:
+        if (switchValue(value) < 0) throw ConfigError(bad);
+        break;
+      case SettingKind::Choice: {
+        bool known = false;
+        for (const auto& v : s->values()) known = known || v.first == value;
+        if (!known)
+          throw ConfigError(where + ": " + key + ": unknown value '" + value + "'; allowed: " + choiceList(*s, true));
+        break;
+      }
+      case SettingKind::Text:
+        if (value.empty()) throw ConfigError(bad);
+        break;
+      case SettingKind::Dictionary:
+        break;
+    }
+    out.values_[key] = value;
+    out.given_[key] = true;
+  }
+  for (const Setting& s : settings_)
+    if (s.required && !out.given(s.name))
+      throw ConfigError(where + ": keyword '" + s.name + "' is missing: " + s.doc);
+  return out;
+}
+
+// ---- values ----
+
+const std::string& Settings::raw(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) throw ConfigError("setting '" + name + "' is not declared (a bug: report it)");
+  return it->second;
+}
+
+long long Settings::integer(const std::string& name) const { return std::strtoll(raw(name).c_str(), nullptr, 10); }
+double Settings::real(const std::string& name) const { return std::strtod(raw(name).c_str(), nullptr); }
+bool Settings::flag(const std::string& name) const { return switchValue(raw(name)) == 1; }
+const std::string& Settings::text(const std::string& name) const { return raw(name); }
+
+// ---- documentation ----
+
+std::string SettingTable::markdown() const {
+  std::string md = "| keyword | values | default | unit | meaning |\n|---|---|---|---|---|\n";
+  for (const Setting& s : settings_) {
+    std::string values;
+    if (s.kind == SettingKind::Choice) {
+      for (const auto& v : s.values()) values += (values.empty() ? "" : ", ") + ("`" + v.first + "`");
+    } else if (s.kind == SettingKind::Switch) {
+      values = "`" + s.switchWords[0] + "`, `" + s.switchWords[1] + "`";
+    } else {
+      values = expected(s);
+    }
+    const std::string def = s.defaultValue.empty() ? (s.required ? "required" : "—") : "`" + s.defaultValue + "`";
+    md += "| `" + s.name + "` | " + values + " | " + def + " | " + (s.unit.empty() ? "—" : s.unit) + " | " + s.doc +
+          " |\n";
+  }
+  return md;
+}
+
+std::map<std::string, const SettingTable*>& settingTables() {
+  static std::map<std::string, const SettingTable*> tables;
+  return tables;
+}
+
+std::string updateSettingsBlocks(const std::string& text) {
+  const std::string open = "<!-- settings: ", close = "<!-- end settings -->";
+  std::string out;
+  std::size_t pos = 0;
+  while (true) {
+    const std::size_t start = text.find(open, pos);
+    if (start == std::string::npos) break;
+    const std::size_t nameEnd = text.find(" -->", start);
+    const std::size_t stop = text.find(close, start);
+    if (nameEnd == std::string::npos || stop == std::string::npos)
+      throw ConfigError("settings block at offset " + std::to_string(start) + " is not closed by '" + close + "'");
+    const std::string name = text.substr(start + open.size(), nameEnd - start - open.size());
+    auto it = settingTables().find(name);
+    if (it == settingTables().end()) throw ConfigError("settings block '" + name + "': no such table is declared");
+    out += text.substr(pos, nameEnd + 4 - pos) + "\n" + it->second->markdown();
+    pos = stop;
+  }
+  return out + text.substr(pos);
+}
+
+}  // namespace soilcfd

@@ -1,0 +1,107 @@
+// Declared settings (settings.hpp): what a value must be, and the one message for each
+// kind of bad input; the README's keyword tables are the declarations'.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include "soilcfd/errors.hpp"
+#include "soilcfd/settings.hpp"
+
+namespace soilcfd {
+namespace {
+
+const SettingTable& table() {
+  static const SettingTable t("test table", {
+                                                integerSetting("steps", "100", 1, 1000, "", "steps per thing"),
+                                                realSetting("tol", "1e-3", 0.0, 0.1, false, true, "", "a tolerance"),
+                                                realSetting("nu", "", 0.0, HUGE_VAL, true, false, "m^2/s", "viscosity"),
+                                                switchSetting("flag", "yes", "a switch"),
+                                                choiceSetting("model", "B", {{"A", "first"}, {"B", "second"}}, "model"),
+                                                textSetting("script", "", "the script", true),
+                                            });
+  return t;
+}
+
+std::string errorOf(const std::vector<std::pair<std::string, std::string>>& given) {
+  try {
+    table().parse(given, "where");
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Settings, DefaultsAndGivenValues) {
+  const Settings s = table().parse({{"script", "in.x"}, {"tol", "0.05"}, {"flag", "off"}}, "where");
+  EXPECT_EQ(s.integer("steps"), 100);
+  EXPECT_DOUBLE_EQ(s.real("tol"), 0.05);
+  EXPECT_FALSE(s.flag("flag"));
+  EXPECT_EQ(s.text("model"), "B");
+  EXPECT_TRUE(s.given("tol"));
+  EXPECT_FALSE(s.given("steps"));
+}
+
+TEST(Settings, NumbersMustBeFiniteAndInRange) {
+  for (const char* bad : {"nan", "NaN", "inf", "-inf", "1e400", "", "0.1", "-1e-9", "1e-3x", "0.01 "}) {
+    const std::string msg = errorOf({{"script", "s"}, {"tol", bad}});
+    EXPECT_NE(msg.find(std::string("where: tol '") + bad + "': expected a finite number in [0, 0.1) (a tolerance)"),
+              std::string::npos)
+        << bad << " -> " << msg;
+  }
+  for (const char* bad : {"0", "-5", "1001", "10.5", "ten", "1e3", "99999999999999999999"}) {
+    const std::string msg = errorOf({{"script", "s"}, {"steps", bad}});
+    EXPECT_NE(msg.find("expected an integer in [1, 1000]"), std::string::npos) << bad << " -> " << msg;
+  }
+  EXPECT_NE(errorOf({{"script", "s"}, {"nu", "0"}}).find("expected a finite number > 0"), std::string::npos);
+}
+
+TEST(Settings, KeywordsUnknownTwiceOrMissingAreNamed) {
+  EXPECT_NE(errorOf({{"script", "s"}, {"tool", "1"}}).find("where: unknown keyword 'tool'; allowed keywords: steps N "
+                                                           "(default 100), tol X (default 1e-3)"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"script", "s"}, {"tol", "0.01"}, {"tol", "0.02"}}).find("keyword 'tol' is given twice"),
+            std::string::npos);
+  EXPECT_NE(errorOf({}).find("where: keyword 'script' is missing: the script"), std::string::npos);
+  EXPECT_NE(errorOf({{"script", "s"}, {"model", "C"}}).find("where: model: unknown value 'C'; allowed: A (first), "
+                                                            "B (second)"),
+            std::string::npos);
+  EXPECT_NE(errorOf({{"script", "s"}, {"flag", "maybe"}}).find("flag 'maybe': expected yes or no"),
+            std::string::npos);
+}
+
+TEST(Settings, EveryTableDeclaresEachKeywordOnceWithADoc) {
+  ASSERT_FALSE(settingTables().empty());
+  for (const auto& [name, t] : settingTables()) {
+    std::set<std::string> seen;
+    for (const Setting& s : t->settings()) {
+      EXPECT_TRUE(seen.insert(s.name).second) << name << ": " << s.name << " declared twice";
+      EXPECT_FALSE(s.doc.empty()) << name << ": " << s.name;
+      if (!s.defaultValue.empty() && s.kind != SettingKind::Dictionary) {
+        // A default must itself be a valid value.
+        std::vector<std::pair<std::string, std::string>> given = {{s.name, s.defaultValue}};
+        for (const Setting& r : t->settings())
+          if (r.required && r.name != s.name) given.push_back({r.name, "x"});
+        EXPECT_NO_THROW(t->parse(given, name)) << name << ": default of " << s.name;
+      }
+    }
+  }
+}
+
+// The README's tables come from the declarations: build/adapter/settings_doc README.md
+// writes them anew.
+TEST(Settings, ReadmeTablesAreTheDeclarations) {
+  std::ifstream in(SOILCFD_SOURCE_DIR "/README.md");
+  ASSERT_TRUE(in.good());
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const auto& [name, t] : settingTables())
+    EXPECT_NE(text.str().find("<!-- settings: " + name + " -->"), std::string::npos) << name << " not in README";
+  EXPECT_EQ(updateSettingsBlocks(text.str()), text.str())
+      << "README.md keyword tables differ from the declarations: run build/adapter/settings_doc README.md";
+}
+
+}  // namespace
+}  // namespace soilcfd
