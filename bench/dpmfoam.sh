@@ -21,7 +21,7 @@ cp -r "$here/dpmfoam" "$out/case"
 (cd "$out/case" && blockMesh > log.blockMesh 2>&1)
 start=$(date +%s.%N)
 (cd "$out/case" && DPMFoam > log.DPMFoam 2>&1) || { tail -20 "$out/case/log.DPMFoam"; die "DPMFoam failed"; }
-dpm_wall=$($PYTHON -c "import time; print(round(time.time() - $start, 3))")
+dpm_wall=$(elapsed "$start" 3)
 $PYTHON - "$out" "$dpm_wall" "$here/results" <<'PY'
 import csv, glob, json, math, os, re, sys
 out, dpm_wall, results = sys.argv[1], float(sys.argv[2]), sys.argv[3]

@@ -15,8 +15,8 @@ source "$root/tools/case-functions.sh"
 repeat=2
 while [ $# -gt 0 ]; do
   case "$1" in
-    --repeat) repeat=${2:?--repeat needs a count}; shift ;;
-    *) die "dry_scene.sh: unknown option '$1'; allowed: --repeat R" ;;
+    --repeat) opt_int repeat '>= 1' 'runs of each variant' "$@"; shift ;;
+    *) unknown_option "$1" "--repeat R" ;;
   esac
   shift
 done

@@ -19,9 +19,9 @@ source "$root/tools/case-functions.sh"
 end=0.02; repeat=3
 while [ $# -gt 0 ]; do
   case "$1" in
-    --end) end=${2:?--end needs a time in s}; shift ;;
-    --repeat) repeat=${2:?--repeat needs a count}; shift ;;
-    *) die "overhead.sh: unknown option '$1'; allowed: --end T, --repeat R" ;;
+    --end) opt_number end '> 0' 'simulated time per run in s' "$@"; shift ;;
+    --repeat) opt_int repeat '>= 1' 'runs of each kind' "$@"; shift ;;
+    *) unknown_option "$1" "--end T, --repeat R" ;;
   esac
   shift
 done
@@ -39,22 +39,27 @@ for ((rep = 1; rep <= repeat; rep++)); do
   # the same script without the fix, run standalone for the same number of DEM steps
   script="$dem/in.demonly"
   sed -e '/couple\/soil/d' "$dem/in.cloud" > "$script"
-  steps=$($PYTHON -c "import json; p = json.load(open('$run/coupled/parameters.json')); print(round($end / p['dt_dem']))")
+  steps=$($PYTHON - "$run/coupled/parameters.json" "$end" <<'PY'
+import json, sys
+print(round(float(sys.argv[2]) / json.load(open(sys.argv[1]))["dt_dem"]))
+PY
+)
   echo "run $steps" >> "$script"
   # The variables exactly as soilFoam hands them to LIGGGHTS: read from the file itself,
   # not through foamDictionary, which prints six digits (s 0.0005 instead of 0.00049999961
   # turns the overlapping lattice into one exactly touching, without contact forces:
   # a DEM-only run a fifth cheaper than the scene it stands for).
-  vars=$($PYTHON - "$run/coupled/run/CFD/constant/couplingProperties" <<'PY'
+  # (one argument a line, the results folder moved to demonly/)
+  mapfile -t vars < <($PYTHON - "$run/coupled/run/CFD/constant/couplingProperties" "$run/coupled" "$run/demonly" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
 body = re.search(r"demVariables\s*\{([^}]*)\}", text).group(1)
-print(" ".join("-var %s %s" % (k, v.strip().strip('"')) for k, v in re.findall(r"(\w+)\s+([^;]+);", body)))
+for k, v in re.findall(r"(\w+)\s+([^;]+);", body):
+    print("-var", k, v.strip().strip('"').replace(sys.argv[2], sys.argv[3]), sep="\n")
 PY
 )
   mkdir -p "$run/demonly"
-  vars=${vars//$run\/coupled/$run\/demonly}
-  (cd "$dem" && liggghts -in "$script" -log "$run/demonly/log.liggghts" $vars -var restarted 0 -var restart_file none > "$run.demonly.log" 2>&1) \
+  (cd "$dem" && mpi_local liggghts -in "$script" -log "$run/demonly/log.liggghts" "${vars[@]}" -var restarted 0 -var restart_file none > "$run.demonly.log" 2>&1) \
     || { tail "$run.demonly.log"; die "DEM-only run failed"; }
 done
 $PYTHON - "$out" "$repeat" "$csvfile" "$n" <<'PY'

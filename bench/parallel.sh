@@ -12,8 +12,15 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
+source "$root/tools/case-functions.sh"
 end=0.02
-[ "${1:-}" = --end ] && end=${2:?}
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --end) opt_number end '> 0' 'simulated time per run in s' "$@"; shift ;;
+    *) unknown_option "$1" "--end T" ;;
+  esac
+  shift
+done
 out=$here/results/parallel
 mkdir -p "$out"
 csv=$here/results/parallel.csv

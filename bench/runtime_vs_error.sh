@@ -14,7 +14,15 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
-quick=0; [ "${1:-}" = --quick ] && quick=1
+source "$root/tools/case-functions.sh"
+quick=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) quick=1 ;;
+    *) unknown_option "$1" "--quick" ;;
+  esac
+  shift
+done
 out=$here/results/runtime_vs_error
 mkdir -p "$out"
 csv=$here/results/runtime_vs_error.csv
