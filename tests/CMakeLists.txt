@@ -7,9 +7,13 @@ gtest_discover_tests(adapter_tests PROPERTIES LABELS unit)
 # The point-to-point exchange on 3 ranks against the serial mapping (ParallelExchangeTest).
 find_program(MPIEXEC_BIN NAMES mpiexec mpirun)
 add_test(NAME parallel_exchange_3_ranks
-         COMMAND ${MPIEXEC_BIN} --oversubscribe --allow-run-as-root -np 3 $<TARGET_FILE:adapter_tests>
+         COMMAND ${MPIEXEC_BIN} --oversubscribe --allow-run-as-root --mca btl self,vader
+                 --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo -np 3 $<TARGET_FILE:adapter_tests>
                  --gtest_filter=Models/ParallelExchange.*)
 set_tests_properties(parallel_exchange_3_ranks PROPERTIES LABELS unit TIMEOUT 300)
+# The bootstrap's deb-src entries from the machine's own apt sources (on copies of them).
+add_test(NAME bootstrap_sources COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/bootstrap_sources.sh)
+set_tests_properties(bootstrap_sources PROPERTIES LABELS unit TIMEOUT 60)
 
 if(SOILCFD_WITH_HOSTS)
   add_subdirectory(integration)

@@ -6,12 +6,32 @@
 #     package into $SOILCFD_FOAM_SRC (default /opt/soilcfd/openfoam-1912-src)
 set -euo pipefail
 
+here=$(cd "$(dirname "$0")" && pwd)
 FOAM_SRC=${SOILCFD_FOAM_SRC:-/opt/soilcfd/openfoam-1912-src}
+APT_DIR=${SOILCFD_APT_DIR:-/etc/apt}     # another folder only to try this on a copy
 PACKAGES=(liggghts libliggghts-dev openfoam libopenfoam libopenmpi-dev openmpi-bin
           cmake g++ make libgtest-dev python3-matplotlib python3-numpy python3-scipy dpkg-dev)
 
 say() { echo "[bootstrap] $*"; }
 SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+
+# add_deb_src: the source-package entries apt-get source needs, taken from this machine's
+# own deb lines for the Debian release (the same archive or local mirror: tools/apt_src.py),
+# into one file of ours, so that removing it undoes it. A second call changes nothing.
+add_deb_src() {
+  local file="$APT_DIR/sources.list.d/soilcfd-src.sources" entries
+  entries=$(/usr/bin/python3 "$here/apt_src.py" "$APT_DIR" soilcfd-src.sources) || exit 1
+  if [ -z "$entries" ]; then
+    say "deb-src entries: already in the apt sources"
+  elif [ -f "$file" ] && [ "$(cat "$file")" = "$entries" ]; then
+    say "deb-src entries: already in $file"
+  else
+    printf '%s\n' "$entries" | $SUDO tee "$file" >/dev/null
+    say "added deb-src entries to $file (remove that file to undo):"
+    sed '/./s/^/[bootstrap]   /' "$file"
+    [ "$APT_DIR" != /etc/apt ] || $SUDO apt-get update -q
+  fi
+}
 
 missing=()
 for p in "${PACKAGES[@]}"; do
@@ -30,17 +50,8 @@ if [ -f "$FOAM_SRC/.complete" ]; then
   say "OpenFOAM headers: already in $FOAM_SRC"
 else
   say "OpenFOAM headers: fetching Debian's source package openfoam into $FOAM_SRC"
-  if ! grep -rqs 'deb-src' /etc/apt/sources.list.d/ /etc/apt/sources.list 2>/dev/null \
-     && ! grep -rqsE '^Types:.*deb-src' /etc/apt/sources.list.d/ 2>/dev/null; then
-    $SUDO tee /etc/apt/sources.list.d/soilcfd-src.sources >/dev/null <<'SRC'
-Types: deb-src
-URIs: http://deb.debian.org/debian
-Suites: bookworm
-Components: main
-Signed-By: /usr/share/keyrings/debian-archive-keyring.gpg
-SRC
-    $SUDO apt-get update -q
-  fi
+  add_deb_src
+  [ "$APT_DIR" = /etc/apt ] || { say "SOILCFD_APT_DIR=$APT_DIR: stopping before apt-get source"; exit 0; }
   work=$(mktemp -d)
   (cd "$work" && apt-get source --download-only -q openfoam >/dev/null)
   orig=$(ls "$work"/openfoam_*.orig.tar.* | head -n1)
