@@ -25,14 +25,14 @@ opt_value() {
   [ $# -ge 3 ] || die "$PROG: $2 needs a value: $1"
 }
 
-# need_number OPTION VALUE BOUNDS WHAT: VALUE must be a finite decimal number (no nan,
-# inf, hex or expression) within BOUNDS, a list of conditions such as '> 0' or '>= 0 < 1'
-# ('' for any).
+# need_number OPTION VALUE BOUNDS WHAT: VALUE must be a finite decimal number written as
+# JSON, python, OpenFOAM and LIGGGHTS all read it (0.5, 1e-5; not .5, nan, inf, hex or an
+# expression) within BOUNDS, a list of conditions such as '> 0' or '>= 0 < 1' ('' for any).
 need_number() {
   local opt=$1 value=$2 bounds=$3 what=$4
   local expected="a number${bounds:+ $bounds}${what:+ ($what)}"
-  [[ "$value" =~ ^-?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?$ ]] \
-    || die "$PROG: $opt '$value': expected $expected"
+  [[ "$value" =~ ^-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][-+]?[0-9]+)?$ ]] \
+    || die "$PROG: $opt '$value': expected $expected, written like 0.5 or 1e-5"
   $PYTHON - "$value" $bounds <<'PY' || die "$PROG: $opt '$value': expected $expected"
 import math, operator, sys
 x, conds = float(sys.argv[1]), sys.argv[2:]
@@ -79,7 +79,7 @@ need_word() {
 # each value a number or a list of them, '(0.1 0.2)' (soilFoam checks the keywords).
 need_adaptive() {
   local opt=$1 spec=$2 parts kv
-  local num='-?([0-9]+\.?[0-9]*|\.[0-9]+)([eE][-+]?[0-9]+)?'
+  local num='-?(0|[1-9][0-9]*)(\.[0-9]+)?([eE][-+]?[0-9]+)?'
   local expected="MIN,MAX[,key=value...]: whole numbers 1 <= MIN <= MAX of DEM steps per CFD step, then adaptiveCoupling keywords with number values (README)"
   local IFS=,; read -r -a parts <<< "$spec"; unset IFS
   [ "${#parts[@]}" -ge 2 ] && [[ "${parts[0]}" =~ ^[0-9]{1,9}$ && "${parts[1]}" =~ ^[0-9]{1,9}$ ]] \
@@ -108,7 +108,7 @@ out_path_reason() {
 opt_out() {
   local var=$1; shift
   opt_value "a folder" "$@"
-  case "$2" in -*) die "$PROG: $1 '$2': expected a folder (not an option)" ;; esac
+  case "$2" in -*|"") die "$PROG: $1 '$2': expected a folder (not an option or empty)" ;; esac
   local dir=$2; [[ "$dir" = /* ]] || dir="$PWD/$dir"
   printf -v "$var" '%s' "$dir"
 }
@@ -123,24 +123,50 @@ check_out() {
   check_run_dirs "$@"
 }
 
-# opt_number VAR BOUNDS WHAT OPTION [VALUE...], opt_int (the same), opt_choice VAR
-# 'CHOICE...' OPTION [VALUE...], opt_word VAR WHAT OPTION [VALUE...], opt_adaptive VAR
-# OPTION [VALUE...]: check the value after OPTION and set VAR to it.
-opt_number() { local var=$1 bounds=$2 what=$3; shift 3; opt_value "a number${bounds:+ $bounds} ($what)" "$@"; need_number "$1" "$2" "$bounds" "$what"; printf -v "$var" '%s' "$2"; }
-opt_int() {   # (leading zeros dropped: bash reads 08 as a bad octal number)
-  local var=$1 bounds=$2 what=$3; shift 3; opt_value "a whole number${bounds:+ $bounds} ($what)" "$@"; need_int "$1" "$2" "$bounds" "$what"
-  local v=$((10#${2#-})); if [ "${2:0:1}" = - ]; then v=$((-v)); fi; printf -v "$var" '%s' "$v"
+# opt_number VAR BOUNDS WHAT OPTION [VALUE...]: checks the value after OPTION (need_number)
+# and sets VAR to it; opt_int the same for a whole number (leading zeros dropped: bash
+# arithmetic reads 08 as a bad octal number).
+opt_number() {
+  local var=$1 bounds=$2 what=$3; shift 3
+  opt_value "a number${bounds:+ $bounds} ($what)" "$@"
+  need_number "$1" "$2" "$bounds" "$what"
+  printf -v "$var" '%s' "$2"
 }
-opt_choice() { local var=$1 choices=$2; shift 2; opt_value "one of ${choices// /, }" "$@"; need_choice "$1" "$2" $choices; printf -v "$var" '%s' "$2"; }
-opt_word() { local var=$1 what=$2; shift 2; opt_value "$what" "$@"; need_word "$1" "$2" "$what"; printf -v "$var" '%s' "$2"; }
-opt_adaptive() { local var=$1; shift; opt_value "MIN,MAX[,key=value...]" "$@"; need_adaptive "$1" "$2"; printf -v "$var" '%s' "$2"; }
+opt_int() {
+  local var=$1 bounds=$2 what=$3; shift 3
+  opt_value "a whole number${bounds:+ $bounds} ($what)" "$@"
+  need_int "$1" "$2" "$bounds" "$what"
+  local v=$((10#${2#-})); if [ "${2:0:1}" = - ]; then v=$((-v)); fi
+  printf -v "$var" '%s' "$v"
+}
+
+# opt_choice VAR 'CHOICE...' OPTION [VALUE...], opt_word VAR WHAT OPTION [VALUE...],
+# opt_adaptive VAR OPTION [VALUE...]: the same with need_choice, need_word, need_adaptive.
+opt_choice() {
+  local var=$1 choices=$2; shift 2
+  opt_value "one of ${choices// /, }" "$@"
+  need_choice "$1" "$2" $choices
+  printf -v "$var" '%s' "$2"
+}
+opt_word() {
+  local var=$1 what=$2; shift 2
+  opt_value "$what" "$@"
+  need_word "$1" "$2" "$what"
+  printf -v "$var" '%s' "$2"
+}
+opt_adaptive() {
+  local var=$1; shift
+  opt_value "MIN,MAX[,key=value...]" "$@"
+  need_adaptive "$1" "$2"
+  printf -v "$var" '%s' "$2"
+}
 
 # unknown_option OPTION ALLOWED: the message for an option the script does not know.
 unknown_option() { die "$PROG: unknown option '$1'; allowed: $2"; }
 
 # calc EXPR [NAME=VALUE...]: prints python's EXPR (fixed text of the calling script) with
-# each NAME bound to its VALUE as a number (whole numbers stay whole); a tuple prints as
-# space-separated words. The values are data: they never become part of the code.
+# each NAME bound to its VALUE as a number (whole numbers stay whole). The values are
+# data: they never become part of the code.
 calc() {
   $PYTHON - "$@" <<'PY'
 import math, re, sys
@@ -148,8 +174,7 @@ expr, env = sys.argv[1], {"math": math}
 for arg in sys.argv[2:]:
     name, value = arg.split("=", 1)
     env[name] = int(value) if re.fullmatch(r"-?[0-9]+", value) else float(value)
-r = eval(expr, env)
-print(*r) if isinstance(r, tuple) else print(r)
+print(eval(expr, env))
 PY
 }
 

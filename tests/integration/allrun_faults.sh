@@ -62,6 +62,8 @@ MSG=("--end '0'" "expected a number > 0"); fault cloud_end_zero cloud --smoke --
 MSG=("--nu '0'" "expected a number > 0 (kinematic viscosity in m^2/s)"); fault consolidation_nu_zero consolidation --smoke --out "$o" --nu 0
 MSG=("--t-load 'NaN'" "expected a number > 0"); fault consolidation_t_load_nan consolidation --smoke --out "$o" --t-load NaN
 MSG=("--dt '0x10'" "expected a number > 0"); fault consolidation_dt_hex consolidation --smoke --out "$o" --dt 0x10
+MSG=("--t-after '.5'" "expected a number > 0 (time after the surcharge in s), written like 0.5 or 1e-5")
+fault consolidation_t_after_not_json consolidation --smoke --out "$o" --t-after .5
 MSG=("--cell-height '3'" "whole cells"); fault consolidation_cell_height_not_dividing consolidation --smoke --out "$o" --cell-height 3
 MSG=("-np 'two'" "expected a whole number >= 1"); fault consolidation3d_np_word consolidation3d --smoke --out "$o" -np two
 MSG=("--seed '10008'" "expected a prime > 10000"); fault sandpile_seed_not_prime sandpile --smoke --out "$o" --seed 10008
@@ -88,7 +90,7 @@ MSG=("-np '--smoke'" "expected a whole number >= 1"); fault cloud_np_followed_by
 MSG=("unknown option '--grains'" "allowed: --smoke, --out DIR, --check, --generate, -np N"); fault consolidation3d_unknown_option consolidation3d --smoke --out "$o" --grains 3000
 MSG=("unknown option '--dt'" "allowed: --variant NAME"); fault sandpile_unknown_option sandpile --smoke --out "$o" --dt 1e-5
 MSG=("--out needs a value: a folder"); fault settling_out_missing_value settling --smoke --out
-MSG=("--out '-np'" "expected a folder (not an option)"); fault cloud_out_followed_by_option cloud --smoke --out -np 2
+MSG=("--out '-np'" "expected a folder (not an option or empty)"); fault cloud_out_followed_by_option cloud --smoke --out -np 2
 
 # --- results folders -------------------------------------------------------------------------
 for c in '#' '$' ' ' "'" '"'; do
