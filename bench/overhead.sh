@@ -48,8 +48,8 @@ PY
   # The variables exactly as soilFoam hands them to LIGGGHTS: read from the file itself,
   # not through foamDictionary, which prints six digits (s 0.0005 instead of 0.00049999961
   # turns the overlapping lattice into one exactly touching, without contact forces:
-  # a DEM-only run a fifth cheaper than the scene it stands for).
-  # (one argument a line, the results folder moved to demonly/)
+  # a DEM-only run a fifth cheaper than the scene it stands for). One argument a line,
+  # the results folder moved to demonly/.
   mapfile -t vars < <($PYTHON - "$run/coupled/run/CFD/constant/couplingProperties" "$run/coupled" "$run/demonly" <<'PY'
 import re, sys
 text = open(sys.argv[1]).read()
