@@ -120,6 +120,7 @@ check_out() {
   local out=$1 reason; shift
   reason=$(out_path_reason "$out")
   [ -z "$reason" ] || die "$PROG: --out '$out': the results folder may not contain $reason; choose another --out"
+  [ ! -e "$out" ] || [ -d "$out" ] || die "$PROG: --out '$out': exists and is not a folder; choose another --out"
   check_run_dirs "$@"
 }
 

@@ -12,7 +12,7 @@ add_test(NAME settling_smoke_parallel COMMAND ${SMOKE} ${OUT}/settling-np2 2 ${O
 add_test(NAME settling_general_locate COMMAND ${SMOKE} ${OUT}/settling-general 1 ${OUT}/settling-serial --locate general)
 set_tests_properties(settling_general_locate PROPERTIES ENVIRONMENT "SETTLING_TRAJECTORY_TOL=1e-12;SOILCFD_SKIP_BUILD=1")
 add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${OUT}/bad-input)
-# Allrun options are data: 50 bad options and results folders stopped before anything runs,
+# Allrun options are data: 51 bad options and results folders stopped before anything runs,
 # nothing created or deleted; two smoke runs into an unusual folder (allrun_faults.sh)
 add_test(NAME allrun_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/allrun_faults.sh ${OUT}/allrun-faults)
 set_tests_properties(allrun_faults PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 300)

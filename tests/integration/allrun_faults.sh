@@ -116,10 +116,12 @@ MSG=("$out/user/run exists and was not made by an Allrun"); fault cloud_out_onto
 MSG=("$out/user/run/consolidation exists and was not made by an Allrun")
 fault consolidation_out_onto_unmarked_run consolidation --smoke --out "$out/user"
 MSG=("$out/user/wet exists and was not made by an Allrun"); fault sandpile_out_onto_unmarked_variant sandpile --smoke --variant wet --out "$out/user"
+echo "the user's own file" > "$out/user/file.txt"
+MSG=("--out '$out/user/file.txt': exists and is not a folder"); fault cloud_out_is_a_file cloud --smoke --out "$out/user/file.txt"
 MSG=("--resume: no run in '$out/faults/none' to continue"); fault cloud_resume_nothing cloud --resume --out "$out/faults/none"
-kept=$(cat "$out/user/run/notes.txt" "$out/user/run/consolidation/notes.txt" "$out/user/wet/notes.txt" 2>/dev/null | grep -c "the user's own file")
-if [ "$kept" = 3 ]; then pass "user_files_untouched: the 3 files in the user's run-like folders are still there"
-else fail "user_files_untouched: $kept of 3 left"; fi
+kept=$(cat "$out/user/run/notes.txt" "$out/user/run/consolidation/notes.txt" "$out/user/wet/notes.txt" "$out/user/file.txt" 2>/dev/null | grep -c "the user's own file")
+if [ "$kept" = 4 ]; then pass "user_files_untouched: the user's 4 files are still there"
+else fail "user_files_untouched: $kept of 4 left"; fi
 
 # --- two real smoke runs ---------------------------------------------------------------------
 # A folder with unusual but safe characters (non-ASCII, ',', '+', '=', '@'): every output

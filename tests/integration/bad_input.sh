@@ -13,6 +13,7 @@ failures=0; passed=0
 expect_error() {
   local name=$1 edit=$2; shift 2
   local run="$out/$name"
+  rm -rf "$run"    # this test's own folder (one from before run folders were marked, too)
   fresh_run_dir "$case_dir" "$run"
   mkdir -p "$run/results"
   ( cd "$run/CFD" && blockMesh > log.blockMesh 2>&1 && eval "$edit" )
