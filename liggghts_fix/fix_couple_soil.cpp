@@ -22,6 +22,9 @@
 
 using namespace LAMMPS_NS;
 using soilcfd::DragRecord;
+
+// LIGGGHTS appends "(file:line)" to its messages: the file's name, not the build machine's path.
+#define HERE "fix_couple_soil.cpp", __LINE__
 using soilcfd::FluidRecord;
 
 /* ---------------------------------------------------------------------- */
@@ -100,24 +103,40 @@ void FixCoupleSoil::fail(const std::string &msg)
   // error->all prints to LIGGGHTS' screen and log; during soilFoam's quiet runs the screen
   // is not the terminal, so the message goes to stderr too.
   if (comm->me == 0 && screen != stdout) fprintf(stderr, "ERROR: %s\n", full.c_str());
-  error->all(FLERR, full.c_str());
+  error->all(HERE, full.c_str());
   throw 0;  // not reached: error->all exits
 }
 
 void FixCoupleSoil::init()
 {
+  // The fluid side is in SI (the mesh, transportProperties): so must the DEM be.
+  if (strcmp(update->unit_style, "si") != 0)
+    fail(std::string("the script's units are '") + update->unit_style +
+         "', the coupling works in SI (the mesh, transportProperties); write 'units si' in the script");
+
   // Gravity comes from the script's own 'fix gravity', so it is stated once.
   double gravity[3] = {0.0, 0.0, 0.0};
-  bool found = false;
+  std::string gravityIds;
+  int self = -1;
   for (int i = 0; i < modify->nfix; i++) {
-    if (strcmp(modify->fix[i]->style, "gravity") == 0) {
-      static_cast<FixGravity *>(modify->fix[i])->get_gravity(gravity);
-      found = true;
-      break;
+    Fix *other = modify->fix[i];
+    if (other == this) self = i;
+    if (strcmp(other->style, "gravity") == 0) {
+      if (!gravityIds.empty())
+        fail("more than one 'fix gravity' (" + gravityIds + ", " + other->id +
+             "): buoyancy needs one gravity vector; keep one");
+      static_cast<FixGravity *>(other)->get_gravity(gravity);
+      gravityIds = other->id;
     }
+    // A fix that zeroes forces only holds the grains against the fluid's force if it acts
+    // after this one (LIGGGHTS applies post-force fixes in the order they were defined).
+    if (self < 0 && (strcmp(other->style, "freeze") == 0 || strcmp(other->style, "setforce") == 0))
+      fail(std::string("'fix ") + other->id + " " + other->style + "' is defined before this fix, so the fluid's "
+           "force is added after it has zeroed the forces and the grains move; define it after the "
+           "couple/soil fix");
   }
   drag_->setGravity(gravity);
-  if (drag_->options().buoyancy && !found)
+  if (drag_->options().buoyancy && gravityIds.empty())
     fail("buoyancy needs the gravity vector: add 'fix ID all gravity MAG vector X Y Z' "
          "before this fix, or set 'buoyancy no'");
 }
@@ -176,7 +195,7 @@ void FixCoupleSoil::warn_explicit(int i)
            "(tau_eff = m/beta = %.3g s). Remedy: implicit yes, or a DEM timestep of at most %.3g s",
            static_cast<long>(atom->tag[i]), por, update->dt / tau, tau, tau);
   fprintf(stderr, "WARNING: %s: %s\n", command_.c_str(), buf);
-  error->warning(FLERR, (command_ + ": " + buf).c_str());
+  error->warning(HERE, (command_ + ": " + buf).c_str());
 }
 
 void FixCoupleSoil::left_box(int i, int axis)
@@ -190,7 +209,7 @@ void FixCoupleSoil::left_box(int i, int axis)
            static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), name, atom->x[i][axis],
            name, lo[axis], hi[axis]);
   if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
-  error->one(FLERR, (command_ + ": " + buf).c_str());
+  error->one(HERE, (command_ + ": " + buf).c_str());
 }
 
 /* ----------------------------------------------------------------------
@@ -301,7 +320,7 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
              static_cast<int>(extra[nlocal][m]) - 1, kRestartSize - 1);
     // error->one: a rank without particles never gets here
     if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
-    error->one(FLERR, (command_ + ": " + buf).c_str());
+    error->one(HERE, (command_ + ": " + buf).c_str());
   }
   memcpy(&record[nlocal][DragRecord::ForceX], &extra[nlocal][m + 1], sizeof(double) * 3);
   memcpy(&record[nlocal][DragRecord::LastFx], &extra[nlocal][m + 4], sizeof(double) * 3);

@@ -25,6 +25,9 @@ expect_error() {
   if grep -qE 'sigHandler|^#[0-9]+  ' "$run/CFD/log.soilFoam"; then  # OpenFOAM's stack trace
     echo "FAIL $name: crashed with a stack trace"; failures=$((failures + 1)); return
   fi
+  if grep -E 'ERROR' "$run/CFD/log.soilFoam" | grep -qF "$root/"; then
+    echo "FAIL $name: a message names the build's source path"; failures=$((failures + 1)); return
+  fi
   for pattern in "$@"; do
     if ! grep -qF -- "$pattern" "$run/CFD/log.soilFoam"; then
       echo "FAIL $name: message lacks '$pattern'"; sed -n '/ERROR\|FATAL/,+4p' "$run/CFD/log.soilFoam" | head -8
@@ -61,6 +64,12 @@ expect_error fix_keyword_without_value "sed -i 's/implicit \${implicit}$/implici
   "keyword 'slip_tol' needs a value" "allowed keywords: every N"
 expect_error fix_bad_switch "$(fix_edit 'continuity 1')" \
   "continuity '1': expected yes or no"
+expect_error dem_units_not_si "sed -i 's/^units .*/units lj/' $script" \
+  "the script's units are 'lj', the coupling works in SI" "units si"
+expect_error dem_two_gravity_fixes "sed -i 's/^fix gravi .*/&\nfix gravi2 all gravity 9.81 vector 0.0 0.0 -1.0/' $script" \
+  "more than one 'fix gravity' (gravi, gravi2)"
+expect_error dem_freeze_before_fix "sed -i 's/^fix cfd .*/fix hold all freeze\n&/' $script" \
+  "'fix hold freeze' is defined before this fix" "define it after the couple/soil fix"
 expect_error unknown_model \
   "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \
