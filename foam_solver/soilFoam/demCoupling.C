@@ -59,6 +59,10 @@ Foam::demCoupling::demCoupling
         // the fields of its start time.
         const fileName restart = restartFile(mesh.time().timeName());
         const bool resumed = mesh.time().value() > 0;
+        if (resumed)
+        {
+            verifyRestartPoint(mesh.time().timeName());
+        }
         dem_ = soilcfd::startLiggghts(MPI_COMM_WORLD, liggghtsOptions(restart, resumed));
         dem_->setFluidProperties(rho_, mu_);
         if (resumed)

@@ -20,7 +20,10 @@ Description
                                          // interval from the measured rates (README)
 
     Restart: at every write time the DEM state goes to demRestart/<time>.restart
-    in the case; a run started from a later time (startFrom latestTime) passes
+    in the case, with <time>.coupling and, written last, <time>.manifest (sizes,
+    checksums, grain count, times: soilcfd/restart_manifest.hpp); each file is
+    written under a temporary name, synced and renamed. A run started from a
+    later time (startFrom latestTime) checks that restart point, then passes
     -var restarted 1 -var restart_file <that file> to the script, which reads it
     instead of creating the particles (README, "Restart").
 
@@ -47,6 +50,7 @@ SourceFiles
 #include "soilcfd/stability_guards.hpp"
 #include "soilcfd/dem_engine.hpp"
 #include "soilcfd/locate.hpp"
+#include "soilcfd/restart_manifest.hpp"
 #include "soilcfd/timers.hpp"
 #include "soilcfd/void_fraction.hpp"
 
@@ -87,6 +91,7 @@ class demCoupling
         label nextSteps_;                 // and of the next one
         label demStepsRun_;               // by this run, over all sub-cycles
         label resumedSteps_;              // interval chosen at the restart time (0: none)
+        soilcfd::RestartManifest resumedFrom_;  // the restart point resumed from
         soilcfd::IntervalLimit limit_;    // what set nextSteps_
         scalarField pressureBefore_;      // p of the step before
         scalar pressurePeak_;             // largest max |p| so far
@@ -135,11 +140,31 @@ class demCoupling
         //- What the coupling runs with, in the log
         void printSetup(const soilcfd::AdaptiveSettings& adaptive) const;
 
-        //- Where the DEM state of time `timeName` is kept: demRestart/ in the case
+        //- Where restart points are kept: demRestart/ in the case
+        fileName restartFolder() const;
+
+        //- Where the DEM state of time `timeName` is kept
         fileName restartFile(const word& timeName) const;
 
-        //- On a restarted run, the DEM must have read the restart of this time
+        //- Before the DEM reads it: the restart point of `timeName` is complete
+        //  (manifest, sizes, checksums, time), or a ConfigError says what is
+        //  wrong and what to do
+        void verifyRestartPoint(const word& timeName);
+
+        //- What to do when the restart point of `timeName` cannot be used: the
+        //  latest complete earlier one, or start again
+        std::string resumeAdvice(const word& timeName) const;
+
+        //- On a restarted run, the DEM must have read the restart of this time:
+        //  its grains, step and time as the manifest records them
         void checkResumed(const fileName& restart) const;
+
+        //- What the adaptive interval remembers beyond the fields (.coupling)
+        std::string couplingStateText() const;
+
+        //- Master: the DEM's temporary file checked and renamed, the .coupling
+        //  and the manifest written; throws soilcfd::FileError
+        void commitRestartPoint(const word& timeName) const;
 
         //- Particles -> cells: porosity, drag force density, K
         void mapToCells(volScalarField& n, volVectorField* F, volScalarField* K);

@@ -4,21 +4,117 @@
 
 #include "demCoupling.H"
 #include "couplingFatal.H"
+#include "soilcfd/durable_file.hpp"
+#include "soilcfd/errors.hpp"
+#include "soilcfd/restart_manifest.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <sys/resource.h>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// How messages name the restart folder: relative to the case, where the user looks
+const std::string shownFolder("demRestart");
+
+// A restart point's problem, found on the master, stops every rank with the same message.
+void agreeOrFail(std::string problem)
+{
+    Foam::string shared(problem);
+    Foam::Pstream::scatter(shared);
+    if (!shared.empty())
+    {
+        Foam::couplingFatal(shared);
+    }
+}
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
-Foam::fileName Foam::demCoupling::restartFile(const word& timeName) const
+Foam::fileName Foam::demCoupling::restartFolder() const
 {
     const Time& runTime = mesh_.time();
-    return runTime.rootPath()/runTime.globalCaseName()/"demRestart"/(timeName + ".restart");
+    return runTime.rootPath()/runTime.globalCaseName()/"demRestart";
+}
+
+
+Foam::fileName Foam::demCoupling::restartFile(const word& timeName) const
+{
+    return restartFolder()/(timeName + ".restart");
+}
+
+
+std::string Foam::demCoupling::resumeAdvice(const word& timeName) const
+{
+    const scalar t = readScalar(IStringStream(timeName)());
+    const std::string timeDir =
+        Pstream::parRun() ? "processor*/" + timeName : std::string(timeName);
+    for (const std::string& earlier : soilcfd::restartPointTimes(restartFolder()))
+    {
+        if
+        (
+            readScalar(IStringStream(earlier)()) < t
+         && isDir(mesh_.time().path()/earlier)
+         && soilcfd::restartPointProblem(restartFolder(), shownFolder, earlier).empty()
+        )
+        {
+            return "resume from t = " + earlier + ", the latest complete restart point"
+                " before it: delete the time directory " + timeDir + " (and any later"
+                " one) so that startFrom latestTime takes " + earlier + ", or set"
+                " 'startFrom startTime; startTime " + earlier + ";' in system/controlDict";
+        }
+    }
+    return "there is no complete earlier restart point: start again from t = 0"
+        " ('startFrom startTime; startTime 0;' in system/controlDict, or delete the"
+        " time directories after 0)";
+}
+
+
+void Foam::demCoupling::verifyRestartPoint(const word& timeName)
+{
+    std::string problem;
+    if (Pstream::master())
+    {
+        problem = soilcfd::restartPointProblem
+        (
+            restartFolder(), shownFolder, timeName, &resumedFrom_
+        );
+        if (!problem.empty())
+        {
+            problem = "the run starts at t = " + timeName + " (system/controlDict:"
+                " startFrom), but its restart point cannot be used: " + problem
+              + ". What to do: " + resumeAdvice(timeName);
+        }
+    }
+    Foam::string shared(problem);
+    Pstream::scatter(shared);
+    if (!shared.empty())
+    {
+        throw soilcfd::ConfigError(shared);
+    }
+    // Every rank checks the DEM against the manifest after reading (checkResumed)
+    if (!Pstream::master())
+    {
+        resumedFrom_ = soilcfd::readManifest
+        (
+            soilcfd::restartPointFiles(restartFolder(), timeName).manifest,
+            shownFolder + "/" + timeName + ".manifest"
+        );
+    }
 }
 
 
 void Foam::demCoupling::checkResumed(const fileName& restart) const
 {
+    const word timeName = mesh_.time().timeName();
+    const std::string shown = shownFolder + "/" + timeName + ".restart";
+    const std::string advice = ". What to do: " + resumeAdvice(timeName);
     const scalar t = mesh_.time().value();
     const scalar dt = dem_->timestep();
     if (dem_->step() == 0)
@@ -26,19 +122,92 @@ void Foam::demCoupling::checkResumed(const fileName& restart) const
         couplingFatal
         (
             dict_.get<fileName>("demScript") + ": this run starts at t = "
-          + mesh_.time().timeName() + " from " + restart + ", but the script did not"
+          + timeName + " from " + restart + ", but the script did not"
             " read it (LIGGGHTS is at step 0). Read it when restarted == 1: see README,"
             " Restart"
         );
     }
-    if (mag(dem_->time() - t) > 0.5*dt)
+    if (dem_->globalCount() != resumedFrom_.grains)
     {
         couplingFatal
         (
-            restart + ": the DEM state is at t = " + std::to_string(dem_->time())
-          + " s, the fluid at t = " + mesh_.time().timeName() + " s"
+            shown + ": LIGGGHTS has " + std::to_string(dem_->globalCount())
+          + " grains after reading it, the manifest records "
+          + std::to_string(resumedFrom_.grains) + ": the script creates or deletes"
+            " grains when restarted == 1 (its create_atoms and insertions must be"
+            " skipped then: README, Restart), or the restart point is another run's"
+          + advice
         );
     }
+    if (dem_->step() != resumedFrom_.demStep)
+    {
+        couplingFatal
+        (
+            shown + ": LIGGGHTS is at step " + std::to_string(dem_->step())
+          + " after reading it, the manifest records step "
+          + std::to_string(resumedFrom_.demStep) + ": the script runs or resets"
+            " the steps when restarted == 1 (run, reset_timestep)" + advice
+        );
+    }
+    if (mag(dem_->time() - t) > 0.5*dt || mag(resumedFrom_.demTime - t) > 0.5*dt)
+    {
+        couplingFatal
+        (
+            shown + ": the DEM state is at t = " + std::to_string(dem_->time())
+          + " s (the manifest records " + std::to_string(resumedFrom_.demTime)
+          + " s), the fluid at t = " + timeName + " s: the script's timestep differs"
+            " from the run that wrote it" + advice
+        );
+    }
+}
+
+
+std::string Foam::demCoupling::couplingStateText() const
+{
+    // What the adaptive interval remembers beyond the fields: the pressure's peak
+    OStringStream os;
+    os.precision(17);
+    const std::array<double, 3> floor = pressureFloor_.state();
+    os  << "pressurePeak " << pressurePeak_ << ';' << nl
+        << "pressureFloor (" << floor[0] << ' ' << floor[1] << ' ' << floor[2] << ");" << nl
+        << "nextSteps " << nextSteps_ << ';' << nl;
+    return os.str();
+}
+
+
+void Foam::demCoupling::commitRestartPoint(const word& timeName) const
+{
+    const std::string folder = restartFolder();
+    const soilcfd::RestartPointFiles files = soilcfd::restartPointFiles(folder, timeName);
+    const std::string shown = shownFolder + "/" + timeName;
+    const std::string written = soilcfd::temporaryName(files.restart);
+
+    // LIGGGHTS does not check its writes: a full disk leaves a short file, silently.
+    if (soilcfd::fileSystemFull(folder))
+    {
+        throw soilcfd::FileError
+        (
+            shown + ".restart: the file system holding " + shownFolder + "/ is full"
+            " after LIGGGHTS wrote it (" + std::strerror(ENOSPC) + "), so the file is"
+            " most likely cut short"
+        );
+    }
+    soilcfd::RestartManifest m;
+    m.cfdTime = timeName;
+    m.demTime = dem_->time();
+    m.demStep = dem_->step();
+    m.grains = dem_->globalCount();
+    m.restart = {timeName + ".restart", soilcfd::digestFile(written, shown + ".restart")};
+    if (m.restart.digest.bytes == 0)
+    {
+        throw soilcfd::FileError(shown + ".restart: LIGGGHTS wrote an empty file");
+    }
+    const std::string coupling = couplingStateText();
+    m.coupling = {timeName + ".coupling", soilcfd::digestText(coupling)};
+    soilcfd::writeDurably(files.coupling, coupling, shown + ".coupling");
+    soilcfd::commitDurably(written, files.restart, shown + ".restart");
+    // Last: the restart point exists from here on
+    soilcfd::writeDurably(files.manifest, soilcfd::manifestText(m), shown + ".manifest");
 }
 
 
@@ -46,22 +215,53 @@ void Foam::demCoupling::checkResumed(const fileName& restart) const
 
 void Foam::demCoupling::writeRestart()
 {
-    const fileName file = restartFile(mesh_.time().timeName());
+    const word timeName = mesh_.time().timeName();
+    const soilcfd::RestartPointFiles files =
+        soilcfd::restartPointFiles(restartFolder(), timeName);
+    const std::string shown = shownFolder + "/" + timeName;
+    const std::string afterFailure =
+        ". No restart point was written for t = " + timeName + " (its time directory"
+        " has the fields but no DEM state); the run stops here. Make room or make "
+      + shownFolder + "/ writable, then ";
+
+    // LIGGGHTS stops the process without a usable message if it cannot open its file,
+    // so the folder is proved first. A restart point of this time left by an earlier
+    // run is replaced: its manifest goes first, so it never vouches for the new files.
+    std::string problem;
     if (Pstream::master())
     {
-        mkDir(file.path());
+        try
+        {
+            soilcfd::checkWritableFolder(restartFolder(), shownFolder + "/");
+            soilcfd::removeDurably(files.manifest, shown + ".manifest");
+        }
+        catch (const soilcfd::FileError& e)
+        {
+            problem = e.what() + afterFailure + resumeAdvice(timeName);
+        }
     }
-    dem_->writeRestart(file);
+    agreeOrFail(problem);
+
+    dem_->writeRestart(soilcfd::temporaryName(files.restart));
+
     if (Pstream::master())
     {
-        // What the adaptive interval remembers beyond the fields: the pressure's peak
-        OFstream os(file.lessExt() + ".coupling");
-        os.precision(17);
-        const std::array<double, 3> floor = pressureFloor_.state();
-        os  << "pressurePeak " << pressurePeak_ << ';' << nl
-            << "pressureFloor (" << floor[0] << ' ' << floor[1] << ' ' << floor[2] << ");" << nl
-            << "nextSteps " << nextSteps_ << ';' << nl;
+        try
+        {
+            commitRestartPoint(timeName);
+        }
+        catch (const soilcfd::FileError& e)
+        {
+            // Nothing of this time may look like a result
+            soilcfd::removeIfPresent(soilcfd::temporaryName(files.restart));
+            soilcfd::removeIfPresent(soilcfd::temporaryName(files.coupling));
+            soilcfd::removeIfPresent(soilcfd::temporaryName(files.manifest));
+            soilcfd::removeIfPresent(files.restart);
+            soilcfd::removeIfPresent(files.coupling);
+            problem = e.what() + afterFailure + resumeAdvice(timeName);
+        }
     }
+    agreeOrFail(problem);
 }
 
 

@@ -93,15 +93,6 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
             options.variables.push_back({e.keyword(), os.str()});
         }
     }
-    if (resumed && !isFile(restart))
-    {
-        throw soilcfd::ConfigError
-        (
-            "system/controlDict: the run starts at t = " + mesh_.time().timeName()
-          + " but there is no DEM state for it (" + restart + "); a run killed while"
-            " writing leaves such a time directory: delete it and start again"
-        );
-    }
     options.variables.push_back({"restarted", resumed ? "1" : "0"});
     options.variables.push_back({"restart_file", resumed ? restart : "none"});
     if (resumed)
@@ -115,20 +106,19 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
 void Foam::demCoupling::resume(const fileName& restart)
 {
     checkResumed(restart);
-    // What the adaptive interval remembers beyond the fields (writeRestart)
-    const fileName state(restart.lessExt() + ".coupling");
-    if (isFile(state))
+    // What the adaptive interval remembers beyond the fields (writeRestart); the
+    // manifest has vouched for the file, so every entry is there
+    IFstream is(restart.lessExt() + ".coupling");
+    const dictionary d(is);
+    pressurePeak_ = d.get<scalar>("pressurePeak");
+    const scalarList f(d.get<scalarList>("pressureFloor"));
+    if (f.size() != 3)
     {
-        IFstream is(state);
-        const dictionary d(is);
-        pressurePeak_ = d.lookupOrDefault<scalar>("pressurePeak", 0.0);
-        if (d.found("pressureFloor"))
-        {
-            const scalarList f(d.lookup("pressureFloor"));
-            if (f.size() == 3) pressureFloor_.restore({f[0], f[1], f[2]});
-        }
-        resumedSteps_ = d.lookupOrDefault<label>("nextSteps", 0);
+        FatalIOErrorInFunction(d)
+            << "pressureFloor: 3 numbers expected" << exit(FatalIOError);
     }
+    pressureFloor_.restore({f[0], f[1], f[2]});
+    resumedSteps_ = d.get<label>("nextSteps");
     Info<< "Coupling: resumed at t = " << mesh_.time().timeName()
         << " from " << restart << nl;
 }

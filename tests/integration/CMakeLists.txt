@@ -58,6 +58,13 @@ add_test(NAME cloud_restart
 set_tests_properties(cloud_restart PROPERTIES DEPENDS cloud_parallel)
 set_tests_properties(cloud_parallel cloud_restart PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
                      LABELS integration TIMEOUT 1200)
+# Restart points under faults: damaged, foreign or incomplete states refused with the file
+# named, failed writes (small tmpfs, read-only bind mount: needs root) stop the run with
+# the OS error, SIGKILL at random moments resumes exactly or is refused with the time to use.
+add_test(NAME restart_faults
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/restart_faults.sh ${OUT}/restart-faults)
+set_tests_properties(restart_faults PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
+                     LABELS integration TIMEOUT 900)
 # Grains inserted and deleted mid-run on 1, 2, 4 ranks: never lost, never counted twice.
 add_test(NAME cloud_churn COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cloud_churn.sh ${OUT}/cloud-churn)
 set_tests_properties(cloud_churn PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 1200)

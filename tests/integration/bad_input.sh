@@ -66,9 +66,10 @@ expect_error adaptive_bounds \
 # Restarts: a later start time without its DEM state, and a script that does not read it.
 expect_error restart_without_dem_state \
   "cp -r 0 0.1 && sed -i 's/^startFrom .*/startFrom latestTime;/' system/controlDict" \
-  "the run starts at t = 0.1 but there is no DEM state for it" "demRestart/0.1.restart"
+  "the run starts at t = 0.1" "there is no DEM state for t = 0.1 (no demRestart/0.1.manifest)" \
+  "start again from t = 0"
 expect_error restart_script_ignores_it \
-  "cp -r 0 0.1 && mkdir demRestart && touch demRestart/0.1.restart && sed -i 's/^startFrom .*/startFrom latestTime;/' system/controlDict" \
+  "cp -r 0 0.1 && mkdir demRestart && echo state > demRestart/0.1.restart && echo 'nextSteps 100;' > demRestart/0.1.coupling && /usr/bin/python3 $root/tests/integration/sign_restart_point.py demRestart 0.1 && sed -i 's/^startFrom .*/startFrom latestTime;/' system/controlDict" \
   "this run starts at t = 0.1" "but the script did not read it" "restarted == 1"
 
 # A particle leaving the DEM domain: the box top is lowered below the release point... no:

@@ -16,15 +16,14 @@ cmp() { /usr/bin/python3 "$root/tests/integration/compare_runs.py" "$1" "$2" 1e-
 cmp "$ref/np1" "$out/stopped"
 
 # killed mid-run, resumed from the last write
-rm -rf "$out/killed"   # a restart file left from an earlier run would trigger the kill too early
+rm -rf "$out/killed"   # a restart point left from an earlier run would trigger the kill too early
 "$allrun" --smoke --out "$out/killed" > "$out/killed.log" 2>&1 &
 allrun_pid=$!
-# Kill it just after its write at 0.05 s (about half-way): once the DEM restart file is
-# there and has stopped growing. (LIGGGHTS buffers series.csv, so that file cannot tell.)
-restart=$out/killed/run/CFD/demRestart/0.05.restart
-for _ in $(seq 1200); do [ -s "$restart" ] && break; sleep 0.05; done
-size=-1
-while [ -s "$restart" ] && [ "$(stat -c %s "$restart")" != "$size" ]; do size=$(stat -c %s "$restart"); sleep 0.2; done
+# Kill it just after its write at 0.05 s (about half-way): once the restart point's
+# manifest is there, which is written last and atomically. (LIGGGHTS buffers series.csv,
+# so that file cannot tell.)
+manifest=$out/killed/run/CFD/demRestart/0.05.manifest
+for _ in $(seq 1200); do [ -s "$manifest" ] && break; sleep 0.05; done
 killed=0
 for p in $(pgrep -x soilFoam); do
   if [ "$(readlink "/proc/$p/cwd")" = "$out/killed/run/CFD" ]; then kill -9 "$p"; killed=1; fi
