@@ -99,6 +99,9 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   long long step() const override { return static_cast<long long>(lmp_->update->ntimestep); }
 
   void writeRestart(const std::string &file) override {
+    // write_restart neither checks its fwrite nor its fclose, and stops the process if it
+    // cannot open the file: soilFoam proves the folder writable before, and checks and
+    // renames the (temporary) file after.
     quiet([&] { lmp_->input->one(("write_restart " + file).c_str()); });
     // write_restart re-initialises LIGGGHTS and migrates particles between ranks, so the
     // neighbour lists of the last run are stale: the next run sets up again.

@@ -114,7 +114,8 @@ void Foam::demCoupling::checkResumed(const fileName& restart) const
 {
     const word timeName = mesh_.time().timeName();
     const std::string shown = shownFolder + "/" + timeName + ".restart";
-    const std::string advice = ". What to do: " + resumeAdvice(timeName);
+    // Only on failure: it reads the earlier restart points
+    auto whatToDo = [&]() { return ". What to do: " + resumeAdvice(timeName); };
     const scalar t = mesh_.time().value();
     const scalar dt = dem_->timestep();
     if (dem_->step() == 0)
@@ -136,7 +137,7 @@ void Foam::demCoupling::checkResumed(const fileName& restart) const
           + std::to_string(resumedFrom_.grains) + ": the script creates or deletes"
             " grains when restarted == 1 (its create_atoms and insertions must be"
             " skipped then: README, Restart), or the restart point is another run's"
-          + advice
+          + whatToDo()
         );
     }
     if (dem_->step() != resumedFrom_.demStep)
@@ -146,7 +147,7 @@ void Foam::demCoupling::checkResumed(const fileName& restart) const
             shown + ": LIGGGHTS is at step " + std::to_string(dem_->step())
           + " after reading it, the manifest records step "
           + std::to_string(resumedFrom_.demStep) + ": the script runs or resets"
-            " the steps when restarted == 1 (run, reset_timestep)" + advice
+            " the steps when restarted == 1 (run, reset_timestep)" + whatToDo()
         );
     }
     if (mag(dem_->time() - t) > 0.5*dt || mag(resumedFrom_.demTime - t) > 0.5*dt)
@@ -156,7 +157,7 @@ void Foam::demCoupling::checkResumed(const fileName& restart) const
             shown + ": the DEM state is at t = " + std::to_string(dem_->time())
           + " s (the manifest records " + std::to_string(resumedFrom_.demTime)
           + " s), the fluid at t = " + timeName + " s: the script's timestep differs"
-            " from the run that wrote it" + advice
+            " from the run that wrote it" + whatToDo()
         );
     }
 }

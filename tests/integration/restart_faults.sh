@@ -206,7 +206,7 @@ if mount --bind "$d" "$d" && mounts+=("$d") && mount -o remount,ro,bind "$d"; th
   fi
 else fail read_only "could not make a read-only bind mount (needs root)"; fi
 
-# --- SIGKILL at random moments of a run writing often ------------------------------------
+# --- SIGKILL around random writes of a run writing often ---------------------------------
 # Each killed run is resumed: it continues exactly (as the uninterrupted run) or is refused
 # with the time to use, and resumed from there exactly.
 copy_run often; set_entry "$out/often/run/CFD/system/controlDict" writeInterval 0.0025
@@ -218,11 +218,13 @@ resume often 0.1
 for k in 1 2 3; do
   name=kill$k; cfd=$out/$name/run/CFD
   set_entry "$cfd/system/controlDict" endTime 0.1
-  delay=$(/usr/bin/python3 -c "import random; print(round(random.uniform(0.8, 2.5), 2))")
+  # around a random write: once its time directory appears, within the next 30 ms
+  read -r target delay < <(/usr/bin/python3 -c "import random; print(round(0.05 + 0.0025 * random.randint(1, 18), 6), round(random.uniform(0, 0.03), 3))")
   ( cd "$cfd" && exec "$SOILFOAM" > log.killed 2>&1 ) & pid=$!
+  for _ in $(seq 3000); do [ -d "$cfd/$target" ] && break; sleep 0.01; done
   sleep "$delay"; kill -9 "$pid" 2>/dev/null; wait "$pid" 2>/dev/null
   latest=$(ls "$cfd" | grep -E '^[0-9.]+$' | sort -g | tail -1)
-  resume "$name" 0.1; how="killed after $delay s (latest time $latest), resumed"
+  resume "$name" 0.1; how="killed $delay s after the write of $target began (latest time $latest), resumed"
   if [ "$rc" -ne 0 ]; then
     t=$(grep -o 'resume from t = [0-9.e-]*' "$log" | head -1 | cut -d' ' -f5)
     if [ -z "$t" ]; then fail "$name" "refused without saying which time to use: $(message)"; continue; fi

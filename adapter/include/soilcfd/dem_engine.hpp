@@ -68,7 +68,9 @@ class DemEngine {
   // DEM time [s] and step count (a restarted DEM continues its own).
   virtual double time() const = 0;
   virtual long long step() const = 0;
-  // Writes the DEM state (particles, contact history, walls) to `file`. Collective.
+  // Writes the DEM state (particles, contact history, walls) to `file`, one file written
+  // by rank 0. Collective. The caller passes a temporary name and checks and renames the
+  // file itself (restart_manifest.hpp): the engine need not report a short write.
   virtual void writeRestart(const std::string& file) = 0;
   // What the fix's drag at every DEM step has cost on this rank so far (part of the
   // DEM's time): zeros if the engine does not measure it.
