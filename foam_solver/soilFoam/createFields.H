@@ -16,6 +16,16 @@ IOdictionary transportProperties
 const dimensionedScalar nu("nu", dimViscosity, transportProperties);
 const dimensionedScalar rho("rho", dimDensity, transportProperties);
 
+// Before the fields: a resumed run checks its restart point first. A kill while the fields
+// were written leaves them cut short and no restart point; the message then says which
+// time to resume from, instead of naming a missing field.
+// The run's wall clock starts with LIGGGHTS (reading its script, its first setup), so that
+// the breakdown's phases add up to the total.
+progressLine progress(runTime);
+
+Info<< "Starting LIGGGHTS (constant/couplingProperties)\n" << endl;
+demCoupling coupling(mesh, rho, nu);
+
 Info<< "Reading field p (kinematic, hydrostatic part removed)\n" << endl;
 volScalarField p
 (
@@ -58,13 +68,6 @@ volScalarField Ksl
     dimensionedScalar("zero", dimDensity/dimTime, 0.0),
     zeroGradientFvPatchScalarField::typeName
 );
-
-// The run's wall clock starts with LIGGGHTS (reading its script, its first setup), so that
-// the breakdown's phases add up to the total.
-progressLine progress(runTime);
-
-Info<< "Starting LIGGGHTS (constant/couplingProperties)\n" << endl;
-demCoupling coupling(mesh, rho, nu);
 
 // Particles at the start: porosity, and the fluid state they see in the first sub-cycle
 coupling.initialise(porosity, U, p);

@@ -133,6 +133,13 @@ cp "$(dem other)/0.1.restart" "$d/0.1.restart"
 resume foreign_grain_count 0.15; skip_partial=()
 refused foreign_grain_count "demRestart/0.1.restart: LIGGGHTS has 576 grains after reading it, the manifest records 144" "$advice"
 
+# the DEM timestep changed since the write: the DEM's clock (steps x dt) is not the fluid's
+copy_run timestep_changed
+sed -i 's/ dt 5e-6;/ dt 4e-6;/' "$out/timestep_changed/run/CFD/constant/couplingProperties"
+resume timestep_changed 0.15
+refused timestep_changed "demRestart/0.1.restart: the DEM state is at t = 0.08" "the fluid at t = 0.1 s" \
+  "the script's timestep differs from the run that wrote it" "$advice"
+
 # a script whose restarted branch creates the grains again: LIGGGHTS' own error
 # reaches the user (it refuses create_atoms and delete_atoms after read_restart)
 copy_run script_creates_grains
@@ -149,6 +156,12 @@ rm -rf "$out/killed_in_write/run/CFD/0.1"; resume killed_in_write 0.15
 if [ "$rc" -eq 0 ] && problem=$(no_partial killed_in_write); then
   pass killed_in_write_then_advice "resumed from 0.05 as told; the new 0.1 write replaced the temporary file"
 else fail killed_in_write_then_advice "exit $rc ${problem:-}: $(message)"; fi
+
+# a kill while the fields were written: cut short, and no restart point yet
+copy_run killed_in_field_write; rm "$(dem killed_in_field_write)"/0.1.*
+truncate -s 100 "$out/killed_in_field_write/run/CFD/0.1/p"; rm "$out/killed_in_field_write/run/CFD/0.1/U"
+resume killed_in_field_write 0.15; skip_partial=()
+refused killed_in_field_write "there is no DEM state for t = 0.1 (no demRestart/0.1.manifest)" "$advice"
 
 # --- failed writes: the run stops with the file and the OS error --------------------------
 # setup_resume_from_005 NAME: a copy whose latest time is 0.05 (its next write is 0.1)
