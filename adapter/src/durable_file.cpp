@@ -1,5 +1,6 @@
 #include "soilcfd/durable_file.hpp"
 
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <sys/statvfs.h>
@@ -162,6 +163,26 @@ void commitDurably(const std::string& temporary, const std::string& path, const 
     fail(shownName, "cannot be renamed into place", err);
   }
   syncFolder(folderOf(path), shownName);
+}
+
+void syncTree(const std::string& folder, const std::string& shownName) {
+  DIR* dir = ::opendir(folder.c_str());
+  if (!dir) fail(shownName, "cannot open it to sync it", errno);
+  std::vector<std::string> entries;
+  while (const dirent* e = ::readdir(dir)) {
+    const std::string name = e->d_name;
+    if (name != "." && name != "..") entries.push_back(name);
+  }
+  ::closedir(dir);
+  for (const std::string& name : entries) {
+    const std::string path = folder + "/" + name;
+    struct stat st;
+    if (::lstat(path.c_str(), &st) != 0) fail(shownName + name, "cannot be read", errno);
+    if (S_ISDIR(st.st_mode)) syncTree(path, shownName + name + "/");
+    else if (S_ISREG(st.st_mode)) syncFile(path, shownName + name);
+  }
+  syncFolder(folder, shownName);
+  syncFolder(folderOf(folder), shownName);
 }
 
 void checkWritableFolder(const std::string& folder, const std::string& shownName) {

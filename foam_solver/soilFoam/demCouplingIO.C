@@ -225,6 +225,35 @@ void Foam::demCoupling::writeRestart()
         " has the fields but no DEM state); the run stops here. Make room or make "
       + shownFolder + "/ writable, then ";
 
+    // The manifest vouches for the fields too: they are on disk before it is written,
+    // also after a power cut (each rank syncs its own time directory).
+    {
+        std::string problem;
+        try
+        {
+            const std::string shownTimeDir =
+                Pstream::parRun()
+              ? "processor" + std::to_string(Pstream::myProcNo()) + "/" + timeName + "/"
+              : timeName + "/";
+            soilcfd::syncTree(mesh_.time().timePath(), shownTimeDir);
+        }
+        catch (const soilcfd::FileError& e)
+        {
+            problem = e.what() + afterFailure + resumeAdvice(timeName);
+        }
+        if (returnReduce(!problem.empty(), orOp<bool>()))
+        {
+            couplingFatal
+            (
+                problem.empty()
+              ? "the fields of t = " + timeName + " could not be synced to disk on"
+                " another rank (its message says why)" + afterFailure
+              + resumeAdvice(timeName)
+              : problem
+            );
+        }
+    }
+
     // LIGGGHTS stops the process without a usable message if it cannot open its file,
     // so the folder is proved first. A restart point of this time left by an earlier
     // run is replaced: its manifest goes first, so it never vouches for the new files.

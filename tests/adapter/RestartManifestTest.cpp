@@ -101,6 +101,20 @@ TEST_F(RestartFolder, FailedWritesNameTheFileAndTheReason) {
   EXPECT_FALSE(fileSystemFull(dir_));
 }
 
+TEST_F(RestartFolder, SyncsATimeDirectoryOrNamesWhatFailed) {
+  ::mkdir((dir_ + "/0.05").c_str(), 0755);
+  ::mkdir((dir_ + "/0.05/uniform").c_str(), 0755);
+  std::ofstream(dir_ + "/0.05/U") << "field";
+  std::ofstream(dir_ + "/0.05/uniform/time") << "value 0.05;";
+  EXPECT_NO_THROW(syncTree(dir_ + "/0.05", "0.05/"));
+  try {
+    syncTree(dir_ + "/0.1", "0.1/");
+    FAIL() << "no error";
+  } catch (const FileError& e) {
+    EXPECT_EQ(std::string(e.what()), "0.1/: cannot open it to sync it (No such file or directory)");
+  }
+}
+
 TEST_F(RestartFolder, CommitRenamesAnotherProgramsFile) {
   const std::string tmp = temporaryName(dir_ + "/0.1.restart");
   std::ofstream(tmp) << "state";

@@ -31,7 +31,7 @@ done
 wait "$allrun_pid" || true
 [ "$killed" = 1 ] || { echo "FAIL: the run finished before it could be killed"; exit 1; }
 grep -q "soilFoam did not finish" "$out/killed.log" || { echo "FAIL: the killed run was not reported"; exit 1; }
-echo "killed soilFoam after its 0.05 s write; latest write: $(ls "$out/killed/run/CFD/demRestart")"
+echo "killed soilFoam after its 0.05 s write; restart points: $(ls "$out/killed/run/CFD/demRestart" | tr "\n" " ")"
 "$allrun" --resume --end 0.1 --out "$out/killed"
 cmp "$ref/np1" "$out/killed"
 

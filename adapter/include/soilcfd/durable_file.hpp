@@ -50,6 +50,11 @@ void writeDurably(const std::string& path, const std::string& text, const std::s
 // A file another program wrote under `temporary`: synced, then renamed to `path`.
 void commitDurably(const std::string& temporary, const std::string& path, const std::string& shownName);
 
+// Syncs every file and folder under `folder` (and `folder` in its parent): what another
+// program wrote there (the fields of a time directory) survives a power cut once this
+// returns.
+void syncTree(const std::string& folder, const std::string& shownName);
+
 // Creates `folder` if needed and proves it takes a file (create, write a page, sync,
 // delete): a read-only or full file system fails here, before anything is written.
 void checkWritableFolder(const std::string& folder, const std::string& shownName);
