@@ -15,6 +15,9 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+# Messages that name their source file (OpenFOAM's FatalError, LIGGGHTS' error->all) give
+# it relative to the project, not as the path of the machine that compiled it.
+add_compile_options(-fmacro-prefix-map=${CMAKE_SOURCE_DIR}/=)
 
 option(SOILCFD_WITH_HOSTS "Build the LIGGGHTS fix and the OpenFOAM solver" ON)
 include(CTest)

@@ -6,15 +6,19 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <map>
 
 #include "atom.h"
 #include "fix.h"
 #include "fix_couple_soil.h"
+#include "grain_census.h"
 #include "input.h"
 #include "lammps.h"
+#include "liggghts_screen.h"
 #include "modify.h"
+#include "universe.h"
 #include "update.h"
 #include "soilcfd/errors.hpp"
 
@@ -38,18 +42,49 @@ LAMMPS_NS::Fix *createFixCoupleSoil(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg
   return new LAMMPS_NS::FixCoupleSoil(lmp, narg, arg);
 }
 
-// If LIGGGHTS stops the process during a quiet run (its error->all calls exit), point the
-// user at the message, which went to the log only.
-const char *gQuietLog = nullptr;
-void reportQuietExit() {
-  if (!gQuietLog) return;
-  std::fprintf(stderr, "LIGGGHTS stopped during the coupled run; its message is at the end of %s:\n",
-               gQuietLog);
-  std::ifstream log(gQuietLog);
-  std::string line, last[6];
-  int n = 0;
-  while (std::getline(log, line)) last[n++ % 6] = line;
-  for (int k = std::max(0, n - 6); k < n; ++k) std::fprintf(stderr, "  %s\n", last[k % 6].c_str());
+// LIGGGHTS 3.8 appends a random remark to one error message in five when its version names
+// the PUBLIC edition, through a pointer to a string already destroyed: bytes of garbage
+// after the message. The same version in lower case (same length, so a restart header
+// parses alike) has none.
+void withoutErrorRemarks(LAMMPS_NS::LAMMPS *lmp) {
+  char *edition = std::strstr(lmp->universe->version, "PUBLIC");
+  if (edition) std::memcpy(edition, "public", 6);
+}
+
+// The steps the input script runs by itself, counted by a `run` command that wraps
+// LIGGGHTS' own while the script is read (Input::command_map is private: the same access
+// as for the fix map above).
+using CommandCreator = void (*)(LAMMPS_NS::LAMMPS *, int, char **);
+using CommandMapMember = std::map<std::string, CommandCreator> *LAMMPS_NS::Input::*;
+
+CommandMapMember commandMapMember();
+template <CommandMapMember Member>
+struct CommandMapAccess {
+  friend CommandMapMember commandMapMember() { return Member; }
+};
+template struct CommandMapAccess<&LAMMPS_NS::Input::command_map>;
+
+CommandCreator gLiggghtsRun = nullptr;
+long long gScriptSteps = 0;
+
+void countedRun(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  const long long before = lmp->update->ntimestep;
+  gLiggghtsRun(lmp, narg, arg);
+  gScriptSteps += lmp->update->ntimestep - before;
+}
+
+// Reads the script with its `run` commands counted
+long long readScriptCountingRuns(LAMMPS_NS::LAMMPS *lmp, const std::string &script) {
+  std::map<std::string, CommandCreator> &commands = *(lmp->input->*commandMapMember());
+  auto run = commands.find("run");
+  gScriptSteps = 0;
+  if (run != commands.end()) {
+    gLiggghtsRun = run->second;
+    run->second = &countedRun;
+  }
+  lmp->input->file(script.c_str());
+  if (run != commands.end()) run->second = gLiggghtsRun;
+  return gScriptSteps;
 }
 
 class LiggghtsSession final : public soilcfd::DemEngine {
@@ -68,8 +103,16 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     for (auto &a : args) argv.push_back(&a[0]);
     MPI_Comm_dup(comm, &comm_);
     lmp_ = new LAMMPS_NS::LAMMPS(static_cast<int>(argv.size()), argv.data(), comm_);
+    withoutErrorRemarks(lmp_);
+    census_ = soilcfd::GrainCensus(lmp_);
+    // LIGGGHTS gives rank 0 a screen (stdout) and the others none; every rank gets one
+    // whose errors reach stderr
+    printsToStdout_ = lmp_->screen != nullptr;
+    lmp_->screen = soilcfd::openLiggghtsScreen(printsToStdout_);
     (lmp_->modify->*fixMapMember())->insert({"couple/soil", &createFixCoupleSoil});
-    lmp_->input->file(opt.script.c_str());
+    soilcfd::setLiggghtsActivity("reading " + opt.script);
+    scriptSteps_ = readScriptCountingRuns(lmp_, opt.script);
+    soilcfd::setLiggghtsActivity("running the coupled sub-cycles");
 
     for (int i = 0; i < lmp_->modify->nfix; i++)
       if (std::string(lmp_->modify->fix[i]->style) == "couple/soil") {
@@ -79,7 +122,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     if (!fix_)
       throw soilcfd::ConfigError(opt.script + ": no 'fix ID all couple/soil ...' command; the coupled "
                                  "solver needs one (see README, The fix)");
-    std::atexit(reportQuietExit);
+    checkScript();
   }
 
   ~LiggghtsSession() override {
@@ -120,6 +163,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     restoreClock();
     quiet([&] { lmp_->input->one("run 0 post no"); });
     restoreClock();
+    census_.remember();
   }
 
   void run(int steps) override {
@@ -128,6 +172,8 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     std::snprintf(cmd, sizeof cmd, setupNeeded_ ? "run %d post no" : "run %d pre no post no", steps);
     setupNeeded_ = false;
     quiet([&] { lmp_->input->one(cmd); });
+    census_.check();
+    census_.remember();
   }
 
   soilcfd::LocalParticles particles() override {
@@ -140,6 +186,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
       p.radius = atom->radius;
       p.mass = atom->rmass;
     }
+    p.id = atom->tag;
     p.drag = fix_->drag_data();
     p.fluid = fix_->fluid_data();
     p.stepsAccumulated = fix_->steps_accumulated();
@@ -157,25 +204,53 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     u->atimestep = u->ntimestep;
   }
 
-  // Runs `command` with LIGGGHTS' screen output to the log only (quietDem on).
+  // Runs `command` with LIGGGHTS' screen output to the log only (quietDem on); its errors
+  // still reach stderr (liggghts_screen.h).
   template <class Command>
   void quiet(Command command) {
-    FILE *screen = lmp_->screen;
-    if (options_.quietRuns && screen) {
-      if (!devnull_) devnull_ = std::fopen("/dev/null", "w");
-      lmp_->screen = devnull_;
-      gQuietLog = options_.logFile.c_str();
-    }
+    if (options_.quietRuns) soilcfd::forwardLiggghtsScreen(false);
     command();
-    lmp_->screen = screen;
-    gQuietLog = nullptr;
+    soilcfd::forwardLiggghtsScreen(printsToStdout_);
+  }
+
+  // What a script for the coupled run must not do or lack, found once it has been read:
+  // a run of its own (the DEM clock would be ahead of the fluid's), no time integration
+  // (the grains would never move), no grains and none to come.
+  void checkScript() {
+    LAMMPS_NS::Update *u = lmp_->update;
+    if (scriptSteps_ > 0 && !options_.allowPreRun) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%lld steps, to t = %g s", scriptSteps_, u->get_cur_time());
+      throw soilcfd::ConfigError(
+          options_.script + ": the script runs the DEM itself (a `run` command: " + buf +
+          " before the coupling starts), so the DEM clock would run ahead of the fluid's. Remove the run command: "
+          "soilFoam drives the runs. A stage that only prepares the grains (filling a hopper, say) is allowed with "
+          "`demPreRun on;` in constant/couplingProperties");
+    }
+    bool integrated = false;
+    for (int i = 0; i < lmp_->modify->nfix; i++)
+      if (lmp_->modify->fix[i]->time_integrate) integrated = true;
+    if (!integrated)
+      throw soilcfd::ConfigError(options_.script +
+                                 ": no fix integrates the grains' motion, so they would never move. Add one "
+                                 "after the particles are defined, e.g. `fix integr all nve/sphere`");
+    bool inserts = false;
+    for (int i = 0; i < lmp_->modify->nfix; i++)
+      if (std::strncmp(lmp_->modify->fix[i]->style, "insert/", 7) == 0) inserts = true;
+    if (census_.count() == 0 && !inserts)
+      throw soilcfd::ConfigError(options_.script +
+                                 ": the script creates no grains and inserts none (no fix insert/*): there is "
+                                 "nothing to couple. Create them (create_atoms, read_data, read_restart) or "
+                                 "insert them");
   }
 
   soilcfd::LiggghtsOptions options_;
   MPI_Comm comm_;
   LAMMPS_NS::LAMMPS *lmp_ = nullptr;
   LAMMPS_NS::FixCoupleSoil *fix_ = nullptr;
-  FILE *devnull_ = nullptr;
+  soilcfd::GrainCensus census_{nullptr};
+  bool printsToStdout_ = false;
+  long long scriptSteps_ = 0;  // DEM steps the script ran by itself
   bool setupNeeded_ = false;
 };
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "soilcfd/checks.hpp"
 #include "soilcfd/errors.hpp"
 
 namespace soilcfd {
@@ -27,18 +28,16 @@ const char* toString(IntervalLimit l) {
 }
 
 void AdaptiveSettings::validate(const std::string& where) const {
-  auto bad = [&](const char* key, const std::string& allowed) {
-    throw ConfigError(where + ": " + key + " must be " + allowed);
-  };
-  if (minSteps < 1) bad("minSteps", "an integer >= 1");
-  if (maxSteps < minSteps) bad("maxSteps", "an integer >= minSteps (" + std::to_string(minSteps) + ")");
-  if (!(particleCourant > 0)) bad("particleCourant", "> 0 (cells per coupling step)");
-  if (!(fluidCourant > 0)) bad("fluidCourant", "> 0");
-  if (!(forceChange > 0)) bad("forceChange", "> 0 (buoyant weights per coupling step)");
-  if (!(porosityChange > 0 && porosityChange < 1)) bad("porosityChange", "in (0, 1)");
-  if (!(pressureChange > 0)) bad("pressureChange", "> 0 (relative change per coupling step)");
-  if (!(maxTauRatio > 0)) bad("maxTauRatio", "> 0");
-  if (!(growth > 1)) bad("growth", "> 1");
+  requireInteger(where, "minSteps", minSteps, Range::atLeast(1), "DEM steps per CFD step");
+  if (maxSteps < minSteps)
+    throw ConfigError(where + ": maxSteps must be an integer >= minSteps (" + std::to_string(minSteps) + ")");
+  requireNumber(where, "particleCourant", particleCourant, Range::above(0), "cells per coupling step");
+  requireNumber(where, "fluidCourant", fluidCourant, Range::above(0));
+  requireNumber(where, "forceChange", forceChange, Range::above(0), "buoyant weights per coupling step");
+  requireNumber(where, "porosityChange", porosityChange, Range::open(0, 1), "per coupling step");
+  requireNumber(where, "pressureChange", pressureChange, Range::above(0), "relative change per coupling step");
+  requireNumber(where, "maxTauRatio", maxTauRatio, Range::above(0), "interval / tau_eff");
+  requireNumber(where, "growth", growth, Range::above(1), "largest factor from one interval to the next");
 }
 
 IntervalChoice IntervalController::next(const CouplingRates& r, int lastSteps) const {

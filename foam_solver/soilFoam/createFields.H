@@ -12,7 +12,20 @@ IOdictionary transportProperties
     )
 );
 
-// Kinematic viscosity and density of the pore fluid
+// Kinematic viscosity and density of the pore fluid, checked first: a viscosity of 0 or
+// a density of 0 would divide by zero in the drag
+try
+{
+    caseChecks::checkNoDuplicates
+    (
+        transportProperties.objectPath(), "constant/transportProperties"
+    );
+    caseChecks::checkTransportProperties(transportProperties);
+}
+catch (const soilcfd::ConfigError& e)
+{
+    couplingFatal(e.what());
+}
 const dimensionedScalar nu("nu", dimViscosity, transportProperties);
 const dimensionedScalar rho("rho", dimDensity, transportProperties);
 

@@ -97,7 +97,8 @@ void Foam::demCoupling::mapToCells
     }
     catch (const std::runtime_error& e)
     {
-        couplingFatal(std::string(e.what()) + " at t = " + mesh_.time().timeName());
+        // Some of these faults are one rank's own (a particle's), so not collective
+        couplingAbort(std::string(e.what()) + " at t = " + mesh_.time().timeName());
     }
     inFluid_ = label(map_->particlesInFluid());
 
@@ -156,6 +157,7 @@ void Foam::demCoupling::initialise
     }
     mapToCells(n, nullptr, nullptr);
     sampleFluid(U, n, p);
+    reportGrainsOutside(dem_->particles());
     // The adaptive interval's pressure change compares with the field of the step before:
     // at a restart that is the field read, as the uninterrupted run had it.
     pressureBefore_ = p.primitiveField();
@@ -171,7 +173,14 @@ void Foam::demCoupling::evolve
 {
     {
         soilcfd::Timers::Scope t(timers_, soilcfd::Phase::DEM);
-        dem_->run(nextSteps_);
+        try
+        {
+            dem_->run(nextSteps_);
+        }
+        catch (const soilcfd::RunError& e)
+        {
+            couplingFatal(e.what());
+        }
     }
     lastSteps_ = nextSteps_;
     demStepsRun_ += lastSteps_;

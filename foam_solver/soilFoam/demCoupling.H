@@ -110,8 +110,13 @@ class demCoupling
             const std::string& where
         );
 
-        //- The keywords of couplingProperties and minPorosity (fatal if wrong)
-        void checkSettings() const;
+        //- The keywords of couplingProperties, none twice, and minPorosity (fatal
+        //  if wrong)
+        void checkSettings();
+
+        //- Grains that no cell holds at the start: a warning with their count, the
+        //  first one and the mesh's bounds (grains in air above the water are normal)
+        void reportGrainsOutside(const soilcfd::LocalParticles& local) const;
 
         //- The script, its log and demVariables (all digits), and the restart
         //  variables the script reads (restarted, restart_file)

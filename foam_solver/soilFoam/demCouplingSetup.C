@@ -4,6 +4,7 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCoupling.H"
+#include "caseChecks.H"
 #include "couplingFatal.H"
 #include "foamMeshView.H"
 #include "liggghts_session.h"
@@ -20,7 +21,7 @@ namespace
 const Foam::wordList allowedKeywords
 ({
     "demScript", "voidFraction", "locate", "minPorosity", "ddtPorosity",
-    "quietDem", "demLog", "demVariables", "adaptiveCoupling"
+    "quietDem", "demLog", "demVariables", "adaptiveCoupling", "demPreRun"
 });
 
 const Foam::wordList adaptiveKeywords
@@ -53,12 +54,22 @@ void Foam::demCoupling::checkKeywords
 }
 
 
-void Foam::demCoupling::checkSettings() const
+void Foam::demCoupling::checkSettings()
 {
-    checkKeywords(dict_, allowedKeywords, "constant/couplingProperties");
-    if (minPorosity_ <= 0 || minPorosity_ >= 1)
+    const std::string where("constant/couplingProperties");
+    try
     {
-        couplingFatal("constant/couplingProperties: minPorosity must be in (0, 1)");
+        caseChecks::checkNoDuplicates(dict_.objectPath(), where);
+        checkKeywords(dict_, allowedKeywords, where);
+        minPorosity_ = caseChecks::checkedNumber
+        (
+            dict_, "minPorosity", where, 0.1, soilcfd::Range::open(0, 1),
+            "floor of the porosity in the fluid equations and the drag"
+        );
+    }
+    catch (const soilcfd::ConfigError& e)
+    {
+        couplingFatal(e.what());
     }
 }
 
@@ -73,6 +84,7 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
     options.script = fileName(dict_.get<fileName>("demScript")).expand();
     options.logFile = dict_.lookupOrDefault<fileName>("demLog", "log.liggghts");
     options.quietRuns = dict_.lookupOrDefault<Switch>("quietDem", true);
+    options.allowPreRun = dict_.lookupOrDefault<Switch>("demPreRun", false);
     if (dict_.found("demVariables"))
     {
         const dictionary& vars = dict_.subDict("demVariables");
@@ -259,15 +271,30 @@ soilcfd::AdaptiveSettings Foam::demCoupling::readAdaptive() const
     const dictionary& d = dict_.subDict("adaptiveCoupling");
     checkKeywords(d, adaptiveKeywords, where);
     soilcfd::AdaptiveSettings a;
-    a.minSteps = d.lookupOrDefault<label>("minSteps", a.minSteps);
-    a.maxSteps = d.lookupOrDefault<label>("maxSteps", a.maxSteps);
-    a.particleCourant = d.lookupOrDefault<scalar>("particleCourant", a.particleCourant);
-    a.fluidCourant = d.lookupOrDefault<scalar>("fluidCourant", a.fluidCourant);
-    a.forceChange = d.lookupOrDefault<scalar>("forceChange", a.forceChange);
-    a.porosityChange = d.lookupOrDefault<scalar>("porosityChange", a.porosityChange);
-    a.pressureChange = d.lookupOrDefault<scalar>("pressureChange", a.pressureChange);
-    a.maxTauRatio = d.lookupOrDefault<scalar>("maxTauRatio", a.maxTauRatio);
-    a.growth = d.lookupOrDefault<scalar>("growth", a.growth);
+    using caseChecks::readNumber;
+    const scalar minSteps = readNumber(d, "minSteps", where, a.minSteps);
+    const scalar maxSteps = readNumber(d, "maxSteps", where, a.maxSteps);
+    soilcfd::requireInteger
+    (
+        where, "minSteps", minSteps, soilcfd::Range::atLeast(1), "DEM steps per CFD step"
+    );
+    soilcfd::requireInteger
+    (
+        where, "maxSteps", maxSteps, soilcfd::Range::atLeast(1), "DEM steps per CFD step"
+    );
+    a.minSteps = label(minSteps);
+    a.maxSteps = label(maxSteps);
+    a.particleCourant = readNumber(d, "particleCourant", where, a.particleCourant);
+    a.fluidCourant = readNumber(d, "fluidCourant", where, a.fluidCourant);
+    a.forceChange = readNumber(d, "forceChange", where, a.forceChange);
+    a.porosityChange = readNumber(d, "porosityChange", where, a.porosityChange);
+    a.pressureChange = readNumber(d, "pressureChange", where, a.pressureChange);
+    a.maxTauRatio = readNumber(d, "maxTauRatio", where, a.maxTauRatio);
+    a.growth = readNumber(d, "growth", where, a.growth);
+    for (const scalar te : d.lookupOrDefault<scalarList>("events", scalarList()))
+    {
+        soilcfd::requireNumber(where, "events", te, soilcfd::Range::atLeast(0), "times, s");
+    }
     a.validate(where);
     return a;
 }

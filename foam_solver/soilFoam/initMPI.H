@@ -10,3 +10,20 @@ int mpiInitialisedHere = 0;
         mpiInitialisedHere = 1;
     }
 }
+// Several ranks without -parallel: each would solve the whole fluid while LIGGGHTS splits
+// the grains between them (every grain's fluid counted once per rank).
+if (mpiInitialisedHere)
+{
+    int ranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    if (ranks > 1)
+    {
+        const std::string n(std::to_string(ranks));
+        couplingFatal
+        (
+            "soilFoam runs on " + n + " MPI ranks without -parallel: each rank would solve"
+            " the whole fluid while LIGGGHTS splits the grains between them. Run decomposePar"
+            " and `mpirun -np " + n + " soilFoam -parallel`, or run on one rank (`soilFoam`)"
+        );
+    }
+}

@@ -30,8 +30,11 @@ Usage
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
+#include "caseChecks.H"
+#include "couplingFatal.H"
 #include "demCoupling.H"
 #include "progressLine.H"
+#include "soilcfd/errors.hpp"
 
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
@@ -45,7 +48,9 @@ int main(int argc, char *argv[])
 
     #include "setRootCase.H"
     #include "initMPI.H"
+    #include "checkTimeControls.H"
     #include "createTime.H"
+    #include "checkRunLength.H"
     #include "createMesh.H"
 
     pimpleControl pimple(mesh);

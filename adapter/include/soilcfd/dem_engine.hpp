@@ -35,6 +35,7 @@ struct LocalParticles {
   const double* v = nullptr;       // 3 per particle [m/s]
   const double* radius = nullptr;  // 1 per particle [m]
   const double* mass = nullptr;    // 1 per particle [kg]
+  const int* id = nullptr;         // 1 per particle: the DEM's id (for messages)
   const double* drag = nullptr;    // DragRecord::size per particle
   double* fluid = nullptr;         // FluidRecord::size per particle
   int stepsAccumulated = 0;        // DEM steps summed into `drag`
@@ -60,7 +61,8 @@ class DemEngine {
   // Sets the DEM up for the coupled runs without advancing it; once, before the first
   // exchange (which must come after it).
   virtual void prepare() = 0;
-  // Advances the DEM by `steps` steps (resets the drag accumulators first).
+  // Advances the DEM by `steps` steps (resets the drag accumulators first); throws RunError
+  // if grains were lost on the way.
   virtual void run(int steps) = 0;
   virtual LocalParticles particles() = 0;
   // Number of coupled particles over all ranks.

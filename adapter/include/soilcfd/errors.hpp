@@ -12,4 +12,11 @@ class ConfigError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A fault met during the run (grains lost, say), found on every rank alike: the message
+// is complete on its own and names what was seen and what to do.
+class RunError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace soilcfd
