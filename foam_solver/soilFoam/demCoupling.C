@@ -30,7 +30,7 @@ Foam::demCoupling::demCoupling
     ),
     rho_(rho.value()),
     mu_(rho.value()*nu.value()),
-    minPorosity_(dict_.lookupOrDefault<scalar>("minPorosity", 0.1)),
+    minPorosity_(0.1),  // checkSettings() reads and checks it
     ddtPorosity_(dict_.lookupOrDefault<Switch>("ddtPorosity", true)),
     inFluid_(0),
     clampedCells_(0),

@@ -20,8 +20,8 @@ Foam::label Foam::demCoupling::stepsToNextStop(const label steps) const
         if (k >= 1 && k < n) n = k;
     };
     cap(rt.endTime().value());
-    const word wc = rt.controlDict().get<word>("writeControl");
-    if (wc == "runTime" || wc == "adjustableRunTime")
+    const word wc = rt.controlDict().lookupOrDefault<word>("writeControl", "timeStep");
+    if (wc == "runTime" || wc == "adjustableRunTime" || wc == "adjustable")
     {
         const scalar wi = rt.controlDict().get<scalar>("writeInterval");
         const scalar t0 = rt.startTime().value();

@@ -12,6 +12,10 @@ add_test(NAME settling_smoke_parallel COMMAND ${SMOKE} ${OUT}/settling-np2 2 ${O
 add_test(NAME settling_general_locate COMMAND ${SMOKE} ${OUT}/settling-general 1 ${OUT}/settling-serial --locate general)
 set_tests_properties(settling_general_locate PROPERTIES ENVIRONMENT "SETTLING_TRAJECTORY_TOL=1e-12;SOILCFD_SKIP_BUILD=1")
 add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${OUT}/bad-input)
+# Faults at launch and during the run (numbers, keywords twice, MPI launch, scripts that
+# cannot be coupled, grains outside the mesh or lost, LIGGGHTS' errors): one clear message each
+add_test(NAME launch_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_faults.sh ${OUT}/launch-faults)
+set_tests_properties(launch_faults PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 900)
 
 set_tests_properties(settling_smoke_parallel settling_general_locate PROPERTIES DEPENDS settling_smoke_serial)
 set_tests_properties(settling_smoke_serial settling_smoke_model_A settling_smoke_parallel bad_input

@@ -1,0 +1,178 @@
+#!/usr/bin/env bash
+# Faults at launch and during the run: numbers out of range in every dictionary, keywords
+# given twice, MPI launch mistakes, scripts that cannot be coupled, grains outside the mesh
+# or lost, LIGGGHTS' own errors. Each must stop the run (non-zero exit) with one message on
+# stderr naming the file or command, the keyword and value, and what is allowed or what to
+# do; no stack trace, no build path, no garbage bytes; and nothing written before the fault
+# may be lost. Each check edits a fresh copy of the settling case, like bad_input.sh.
+set -uo pipefail
+out=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
+source "$root/tools/case-functions.sh"
+case_dir="$root/cases/settling"
+failures=0; passed=0
+script=../DEM/in.settling
+
+fail() { echo "FAIL $1: $2"; failures=$((failures + 1)); }
+
+# prepare NAME EDIT: a fresh case with its mesh, a file written before the run (which must
+# survive it), then EDIT run in CFD/.
+prepare() {
+  local run="$out/$1"
+  fresh_run_dir "$case_dir" "$run"
+  mkdir -p "$run/results"
+  echo "written before the run" > "$run/results/earlier.txt"
+  ( cd "$run/CFD" && blockMesh > log.blockMesh 2>&1 && eval "$2" )
+}
+
+# assert_clean NAME LOG: no stack trace, floating-point trap, build path or garbage byte;
+# OpenFOAM's fatal message at most once; the file written before is still there.
+assert_clean() {
+  local name=$1 log=$2 run="$out/$1"
+  if grep -qE '^#[0-9]+ |^Floating point exception|sigFpe::|printStack|Process received signal' "$log"; then
+    fail "$name" "stack trace or signal in the log"; return 1; fi
+  if grep -qE "$root/(foam_solver|liggghts_fix|adapter)" "$log"; then
+    fail "$name" "a build path in the log"; return 1; fi
+  if LC_ALL=C grep -q '[^[:print:][:space:]]' "$log"; then
+    fail "$name" "bytes that are not text in the log"; return 1; fi
+  if [ "$(grep -c 'FOAM FATAL' "$log")" -gt 1 ]; then
+    fail "$name" "the fatal message more than once"; return 1; fi
+  if [ "$(cat "$run/results/earlier.txt" 2>/dev/null)" != "written before the run" ]; then
+    fail "$name" "results/earlier.txt, written before the run, is lost"; return 1; fi
+  return 0
+}
+
+# run_solver_logged NAME [LAUNCHER...]: soilFoam with stdout and stderr apart (as when a
+# user pipes stdout), then both in log.soilFoam; exit status in $rc.
+run_logged() {
+  local name=$1; shift
+  ( cd "$out/$name/CFD" && timeout 180 "$@" > log.stdout 2> log.stderr )
+  rc=$?
+  cat "$out/$name/CFD/log.stdout" "$out/$name/CFD/log.stderr" > "$out/$name/CFD/log.soilFoam"
+}
+
+# expect_error NAME EDIT PATTERN... : the run fails and stderr holds every PATTERN.
+expect_error() {
+  local name=$1 edit=$2; shift 2
+  prepare "$name" "$edit"
+  run_logged "$name" ${LAUNCH:-} "$SOILFOAM"
+  local err="$out/$name/CFD/log.stderr"
+  if [ $rc -eq 0 ]; then fail "$name" "soilFoam exited 0"; return 1; fi
+  for pattern in "$@"; do
+    if ! grep -qF -- "$pattern" "$err"; then
+      fail "$name" "stderr lacks '$pattern'"; head -c 600 "$err"; echo; return 1
+    fi
+  done
+  assert_clean "$name" "$out/$name/CFD/log.soilFoam" || return 1
+  echo "ok   $name: $(grep -m1 -vE '^ *$|^-->|^---' "$err" | cut -c1-150)"
+  passed=$((passed + 1))
+}
+
+tp=constant/transportProperties
+cp=constant/couplingProperties
+cd_=system/controlDict
+set_tp() { echo "sed -i 's/^$1 .*/$1 $2;/' $tp"; }
+set_cd() { echo "sed -i 's/^$1 .*/$1 $2;/' $cd_"; }
+adaptive() { echo "printf 'adaptiveCoupling { $1 }\n' >> $cp"; }
+positive="it must be a finite number > 0"
+
+# --- constant/transportProperties: each would divide by zero in the drag or the fluid
+expect_error nu_zero "$(set_tp nu 0)" "constant/transportProperties: nu = 0 is not allowed" "$positive" "m^2/s"
+expect_error nu_negative "$(set_tp nu -1e-6)" "transportProperties: nu = -1e-06 is not allowed" "$positive"
+expect_error nu_nan "$(set_tp nu nan)" "transportProperties: nu = nan is not allowed" "$positive"
+expect_error nu_inf "$(set_tp nu inf)" "transportProperties: nu = inf is not allowed" "$positive"
+expect_error rho_zero "$(set_tp rho 0)" "transportProperties: rho = 0 is not allowed" "$positive" "kg/m^3"
+expect_error rho_negative "$(set_tp rho -1000)" "transportProperties: rho = -1000 is not allowed" "$positive"
+expect_error rho_nan "$(set_tp rho nan)" "transportProperties: rho = nan is not allowed" "$positive"
+expect_error nu_twice "echo 'nu 2e-6;' >> $tp" "transportProperties: keyword 'nu' is given twice" "line 5" "Keep one"
+expect_error nu_missing "sed -i '/^nu /d' $tp" "transportProperties: keyword nu is missing"
+
+# --- constant/couplingProperties and adaptiveCoupling
+expect_error min_porosity_zero "sed -i 's/^minPorosity .*/minPorosity 0;/' $cp" \
+  "couplingProperties: minPorosity = 0 is not allowed" "in (0, 1)"
+expect_error min_porosity_nan "sed -i 's/^minPorosity .*/minPorosity nan;/' $cp" \
+  "couplingProperties: minPorosity = nan is not allowed" "in (0, 1)"
+expect_error min_porosity_above_one "sed -i 's/^minPorosity .*/minPorosity 1.5;/' $cp" \
+  "couplingProperties: minPorosity = 1.5 is not allowed" "in (0, 1)"
+expect_error void_fraction_twice "echo 'voidFraction divided;' >> $cp" \
+  "couplingProperties: keyword 'voidFraction' is given twice" "Keep one"
+expect_error adaptive_min_steps_zero "$(adaptive 'minSteps 0;')" \
+  "adaptiveCoupling: minSteps = 0 is not allowed" "whole number >= 1"
+expect_error adaptive_min_steps_fraction "$(adaptive 'minSteps 2.5;')" \
+  "adaptiveCoupling: minSteps = 2.5 is not allowed" "whole number >= 1"
+expect_error adaptive_growth_inf "$(adaptive 'growth inf;')" \
+  "adaptiveCoupling: growth = inf is not allowed" "finite number > 1"
+expect_error adaptive_courant_nan "$(adaptive 'particleCourant nan;')" \
+  "adaptiveCoupling: particleCourant = nan is not allowed" "$positive"
+expect_error adaptive_force_change_negative "$(adaptive 'forceChange -0.1;')" \
+  "adaptiveCoupling: forceChange = -0.1 is not allowed" "$positive"
+expect_error adaptive_keyword_twice "$(adaptive 'minSteps 10; maxSteps 100; minSteps 20;')" \
+  "couplingProperties: keyword 'minSteps' is given twice" "Keep one"
+
+# --- system/controlDict: OpenFOAM's Time would divide by writeInterval or step by deltaT
+expect_error write_interval_zero "$(set_cd writeInterval 0)" \
+  "system/controlDict: writeInterval = 0 is not allowed" "$positive" "writeControl runTime"
+expect_error write_interval_negative "$(set_cd writeInterval -0.1)" \
+  "system/controlDict: writeInterval = -0.1 is not allowed" "$positive"
+expect_error write_interval_nan "$(set_cd writeInterval nan)" \
+  "system/controlDict: writeInterval = nan is not allowed" "$positive"
+expect_error write_steps_fraction "$(set_cd writeControl timeStep) && $(set_cd writeInterval 0.5)" \
+  "system/controlDict: writeInterval = 0.5 is not allowed" "whole number >= 1" "writeControl timeStep"
+expect_error write_control_unknown "$(set_cd writeControl everyStep)" \
+  "system/controlDict: writeControl 'everyStep' is not allowed" "allowed: timeStep" "runTime"
+expect_error delta_t_zero "$(set_cd deltaT 0)" "system/controlDict: deltaT = 0 is not allowed" "$positive"
+expect_error delta_t_negative "$(set_cd deltaT -1e-3)" "system/controlDict: deltaT = -0.001 is not allowed" "$positive"
+expect_error delta_t_inf "$(set_cd deltaT inf)" "system/controlDict: deltaT = inf is not allowed" "$positive"
+expect_error end_before_start "$(set_cd endTime -1)" \
+  "system/controlDict: endTime = -1 is not after the start time 0" "Set endTime later than 0"
+expect_error purge_write_negative "$(set_cd purgeWrite -1)" \
+  "system/controlDict: purgeWrite = -1 is not allowed" "whole number >= 0"
+
+# --- launch: several ranks without -parallel (each would solve the whole fluid)
+LAUNCH="mpirun --oversubscribe -np 2" expect_error two_ranks_without_parallel "true" \
+  "soilFoam runs on 2 MPI ranks without -parallel" "decomposePar" "mpirun -np 2 soilFoam -parallel"
+
+# --- scripts that cannot be coupled
+expect_error script_runs_itself "echo 'run 500' >> $script" \
+  "../DEM/in.settling: the script runs the DEM itself" "500 steps" "Remove the run command" "demPreRun on"
+expect_error script_without_integrator "sed -i '/nve\/sphere/d' $script" \
+  "../DEM/in.settling: no fix integrates the grains' motion" "fix integr all nve/sphere"
+expect_error script_without_grains \
+  "sed -i -e '/^create_atoms/d' -e '/^set /d' -e '/^velocity/d' -e '/^fix traj/d' $script" \
+  "../DEM/in.settling: the script creates no grains and inserts none" "create_atoms"
+
+# --- LIGGGHTS' own errors reach stderr (stdout is a separate file here), while the script
+# is read and during the quiet coupled runs
+expect_error liggghts_error_in_script "sed -i 's/^set             atom 1 diameter/set atom 1 diamter/' $script" \
+  "LIGGGHTS stopped while reading ../DEM/in.settling" "ERROR: Illegal set command"
+expect_error liggghts_error_in_quiet_run "sed -i 's#^variable vz equal vz\[1\]#variable vz equal vz[1]/(step-500)#' $script" \
+  "LIGGGHTS stopped while running the coupled sub-cycles" "ERROR: Divide by 0 in variable formula" \
+  && { rows=$(wc -l < "$out/liggghts_error_in_quiet_run/results/trajectory.csv")
+       if [ "$rows" -ge 50 ]; then echo "ok   liggghts_error_in_quiet_run: $rows trajectory rows kept"; passed=$((passed + 1))
+       else fail liggghts_error_in_quiet_run "trajectory rows lost ($rows)"; fi; }
+expect_error results_folder_unwritable "rm -rf ../results_ro && mkdir ../results_ro && touch ../results_ro/blocked && sed -i 's#^variable results    index ../results#variable results index ../results_ro/blocked#' $script" \
+  "LIGGGHTS stopped while reading ../DEM/in.settling" "ERROR" "Cannot open fix print file ../results_ro/blocked/trajectory.csv"
+
+# --- a grain lost mid-run (pushed out of the box, LIGGGHTS told to ignore lost atoms): the
+# run stops with its id and last position, and the trajectory written until then stays
+expect_error grain_lost_mid_run \
+  "printf 'variable kick equal (time>0.05)*2.0\nfix push all addforce v_kick 0 0\nthermo_modify lost ignore\n' >> $script" \
+  "1 grain was lost by LIGGGHTS between t = 0.05 s" "first: id 1, at (0.021, 0.021," "thermo_modify lost ignore" \
+  && { rows=$(wc -l < "$out/grain_lost_mid_run/results/trajectory.csv")
+       if [ "$rows" -gt 400 ]; then echo "ok   grain_lost_mid_run: $rows trajectory rows kept"; passed=$((passed + 1))
+       else fail grain_lost_mid_run "trajectory rows lost ($rows)"; fi; }
+
+# --- grains outside the mesh at the start: a warning with the counts (the settling sphere
+# is released in air above the water), and the run goes on (exit 0)
+name=grains_outside_mesh_warning
+prepare $name "$(set_cd endTime 0.005)"
+run_logged $name "$SOILFOAM"
+if [ $rc -ne 0 ]; then fail $name "exit $rc"
+elif ! grep -qF "Warning: 1 of 1 grains lie outside the CFD mesh at the start (first: id 1 at (0.021, 0.021, 0.14) m; mesh from (0, 0, 0) to (0.042, 0.042, 0.12) m)" "$out/$name/CFD/log.stdout"; then
+  fail $name "no warning with the counts, the first grain and the mesh's bounds"
+elif assert_clean $name "$out/$name/CFD/log.soilFoam"; then
+  echo "ok   $name: exit 0 with the warning"; passed=$((passed + 1))
+fi
+
+echo "launch_faults: $passed passed, $failures failed"
+[ "$failures" -eq 0 ]
