@@ -16,6 +16,7 @@ struct Screen {
   bool forward = false;
   std::string pending;  // output not yet ended by a newline
   std::string activity = "starting";
+  std::string (*command)() = nullptr;
   bool headerShown = false;
 };
 Screen gScreen;
@@ -45,7 +46,10 @@ void showError(const std::string &line) {
   if (gScreen.forward && !same) std::fputs(line.c_str(), stdout), std::fflush(stdout);
   if (printedByTheFix(line)) return;
   if (!gScreen.headerShown) {
-    std::fprintf(stderr, "LIGGGHTS stopped while %s:\n", gScreen.activity.c_str());
+    std::string command = gScreen.command ? gScreen.command() : std::string();
+    while (!command.empty() && (command.back() == '\n' || command.back() == ' ')) command.pop_back();
+    if (!command.empty()) command = " (command: " + command + ")";
+    std::fprintf(stderr, "LIGGGHTS stopped while %s%s:\n", gScreen.activity.c_str(), command.c_str());
     gScreen.headerShown = true;
   }
   std::fprintf(stderr, "  %s", line.c_str());
@@ -93,5 +97,7 @@ void forwardLiggghtsScreen(bool forward) {
 }
 
 void setLiggghtsActivity(const std::string &activity) { gScreen.activity = activity; }
+
+void setLiggghtsCommandSource(std::string (*command)()) { gScreen.command = command; }
 
 }  // namespace soilcfd

@@ -27,6 +27,9 @@ void forwardLiggghtsScreen(bool forward);
 // What LIGGGHTS is doing, for the line above an error: "reading ../DEM/in.case", ...
 void setLiggghtsActivity(const std::string &activity);
 
+// The command LIGGGHTS is executing (named above an error too); nullptr: none
+void setLiggghtsCommandSource(std::string (*command)());
+
 }  // namespace soilcfd
 
 #endif

@@ -64,6 +64,21 @@ struct CommandMapAccess {
 };
 template struct CommandMapAccess<&LAMMPS_NS::Input::command_map>;
 
+// The line LIGGGHTS is executing (Input::line, protected), for error messages
+using LineMember = char *LAMMPS_NS::Input::*;
+LineMember lineMember();
+template <LineMember Member>
+struct LineAccess {
+  friend LineMember lineMember() { return Member; }
+};
+template struct LineAccess<&LAMMPS_NS::Input::line>;
+
+LAMMPS_NS::LAMMPS *gLammps = nullptr;
+std::string currentCommand() {
+  const char *line = gLammps && gLammps->input ? gLammps->input->*lineMember() : nullptr;
+  return line ? std::string(line) : std::string();
+}
+
 CommandCreator gLiggghtsRun = nullptr;
 long long gScriptSteps = 0;
 
@@ -109,6 +124,8 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     // whose errors reach stderr
     printsToStdout_ = lmp_->screen != nullptr;
     lmp_->screen = soilcfd::openLiggghtsScreen(printsToStdout_);
+    gLammps = lmp_;
+    soilcfd::setLiggghtsCommandSource(&currentCommand);
     (lmp_->modify->*fixMapMember())->insert({"couple/soil", &createFixCoupleSoil});
     soilcfd::setLiggghtsActivity("reading " + opt.script);
     scriptSteps_ = readScriptCountingRuns(lmp_, opt.script);
@@ -126,6 +143,8 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   }
 
   ~LiggghtsSession() override {
+    soilcfd::setLiggghtsCommandSource(nullptr);
+    gLammps = nullptr;
     delete lmp_;
     MPI_Comm_free(&comm_);
   }

@@ -144,14 +144,27 @@ expect_error script_without_grains \
 # --- LIGGGHTS' own errors reach stderr (stdout is a separate file here), while the script
 # is read and during the quiet coupled runs
 expect_error liggghts_error_in_script "sed -i 's/^set             atom 1 diameter/set atom 1 diamter/' $script" \
-  "LIGGGHTS stopped while reading ../DEM/in.settling" "ERROR: Illegal set command"
+  "LIGGGHTS stopped while reading ../DEM/in.settling (command: set atom 1 diamter" "ERROR: Illegal set command"
 expect_error liggghts_error_in_quiet_run "sed -i 's#^variable vz equal vz\[1\]#variable vz equal vz[1]/(step-500)#' $script" \
-  "LIGGGHTS stopped while running the coupled sub-cycles" "ERROR: Divide by 0 in variable formula" \
+  "LIGGGHTS stopped while running the coupled sub-cycles (command: run " "ERROR: Divide by 0 in variable formula" \
   && { rows=$(wc -l < "$out/liggghts_error_in_quiet_run/results/trajectory.csv")
        if [ "$rows" -ge 50 ]; then echo "ok   liggghts_error_in_quiet_run: $rows trajectory rows kept"; passed=$((passed + 1))
        else fail liggghts_error_in_quiet_run "trajectory rows lost ($rows)"; fi; }
 expect_error results_folder_unwritable "rm -rf ../results_ro && mkdir ../results_ro && touch ../results_ro/blocked && sed -i 's#^variable results    index ../results#variable results index ../results_ro/blocked#' $script" \
   "LIGGGHTS stopped while reading ../DEM/in.settling" "ERROR" "Cannot open fix print file ../results_ro/blocked/trajectory.csv"
+
+# --- `$` in the case path: LIGGGHTS substitutes variables in the restart's path. Either the
+# path is handed over safely (exit 0) or LIGGGHTS' own message names the command
+name='dollar_$HOME_in_path'
+prepare "$name" "$(set_cd endTime 0.1)"
+run_logged "$name" "$SOILFOAM"
+if [ $rc -eq 0 ]; then echo "ok   dollar_in_path: the run went through"; passed=$((passed + 1))
+elif ! grep -qF 'LIGGGHTS stopped while running the coupled sub-cycles (command: write_restart' "$out/$name/CFD/log.stderr" \
+  || ! grep -qF 'Substitution for illegal variable' "$out/$name/CFD/log.stderr"; then
+  fail dollar_in_path "LIGGGHTS' message about the path is not on stderr"; head -c 600 "$out/$name/CFD/log.stderr"
+elif assert_clean "$name" "$out/$name/CFD/log.soilFoam"; then
+  echo "ok   dollar_in_path: $(grep -m1 'LIGGGHTS stopped' "$out/$name/CFD/log.stderr" | cut -c1-120)"; passed=$((passed + 1))
+fi
 
 # --- a grain lost mid-run (pushed out of the box, LIGGGHTS told to ignore lost atoms): the
 # run stops with its id and last position, and the trajectory written until then stays
