@@ -43,7 +43,10 @@ bool printedByTheFix(const std::string &line) {
 void showError(const std::string &line) {
   std::fflush(stdout);
   const bool same = stdoutIsStderr();
-  if (gScreen.forward && !same) std::fputs(line.c_str(), stdout), std::fflush(stdout);
+  if (gScreen.forward && !same) {
+    std::fputs(line.c_str(), stdout);
+    std::fflush(stdout);
+  }
   if (printedByTheFix(line)) return;
   if (!gScreen.headerShown) {
     std::string command = gScreen.command ? gScreen.command() : std::string();

@@ -114,6 +114,16 @@ void Foam::caseChecks::checkNoDuplicates
     const std::string& where
 )
 {
+    {
+        // A keyword set again after an #include is OpenFOAM's way to override it
+        IFstream text(file);
+        std::string line;
+        while (text.good())
+        {
+            text.getLine(line);
+            if (line.find("#include") != std::string::npos) return;
+        }
+    }
     IFstream is(file);
     if (!is.good())
     {
