@@ -18,6 +18,11 @@ Description
         demVariables  { name value; }    // passed to LIGGGHTS as -var name value
         adaptiveCoupling { minSteps 10; maxSteps 1000; ... }  // optional: the
                                          // interval from the measured rates (README)
+        demPreRun     off;               // on: the script may run the DEM before
+                                         // the coupling (a stage preparing the grains)
+
+    Every number is checked for NaN, infinity and range, and a keyword given
+    twice is an error (caseChecks.H).
 
     Restart: at every write time the DEM state goes to demRestart/<time>.restart
     in the case; a run started from a later time (startFrom latestTime) passes

@@ -37,7 +37,13 @@ void Foam::demCoupling::reportGrainsOutside
         return;
     }
     // The first grain by id over all ranks, and its position
-    struct { double id; int rank; } mine{firstId < 0 ? 1e300 : double(firstId), Pstream::myProcNo()}, best;
+    struct IdOnRank
+    {
+        double id;
+        int rank;
+    };
+    const IdOnRank mine{firstId < 0 ? 1e300 : double(firstId), Pstream::myProcNo()};
+    IdOnRank best;
     MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, MPI_COMM_WORLD);
     if (Pstream::parRun())
     {

@@ -84,6 +84,7 @@ expect_error nu_inf "$(set_tp nu inf)" "transportProperties: nu = inf is not all
 expect_error rho_zero "$(set_tp rho 0)" "transportProperties: rho = 0 is not allowed" "$positive" "kg/m^3"
 expect_error rho_negative "$(set_tp rho -1000)" "transportProperties: rho = -1000 is not allowed" "$positive"
 expect_error rho_nan "$(set_tp rho nan)" "transportProperties: rho = nan is not allowed" "$positive"
+expect_error rho_not_a_number "$(set_tp rho water)" "transportProperties: rho = 'water' is not a number"
 expect_error nu_twice "echo 'nu 2e-6;' >> $tp" "transportProperties: keyword 'nu' is given twice" "line 5" "Keep one"
 expect_error nu_missing "sed -i '/^nu /d' $tp" "transportProperties: keyword nu is missing"
 
@@ -187,5 +188,5 @@ elif assert_clean $name "$out/$name/CFD/log.soilFoam"; then
   echo "ok   $name: exit 0 with the warning"; passed=$((passed + 1))
 fi
 
-echo "launch_faults: $passed passed, $failures failed"
+echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]
