@@ -13,6 +13,7 @@
 #include "atom.h"
 #include "fix.h"
 #include "fix_couple_soil.h"
+#include "fix_gravity.h"
 #include "grain_census.h"
 #include "input.h"
 #include "lammps.h"
@@ -155,6 +156,16 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   std::string fixCommand() const override { return fix_->command(); }
   bool implicitDrag() const override { return fix_->implicit_drag(); }
   double gravity() const override { return fix_->gravity_magnitude(); }
+  soilcfd::Vec3 gravityVector() const override {
+    double g[3] = {0.0, 0.0, 0.0};
+    for (int i = 0; i < lmp_->modify->nfix; i++)
+      if (std::string(lmp_->modify->fix[i]->style) == "gravity") {
+        double gi[3];
+        static_cast<LAMMPS_NS::FixGravity *>(lmp_->modify->fix[i])->get_gravity(gi);
+        for (int k = 0; k < 3; k++) g[k] += gi[k];
+      }
+    return {g[0], g[1], g[2]};
+  }
   void setFluidProperties(double rho, double mu) override { fix_->set_fluid_properties(rho, mu); }
   long long globalCount() const override { return static_cast<long long>(lmp_->atom->natoms); }
   double time() const override { return lmp_->update->get_cur_time(); }

@@ -4,8 +4,70 @@
 \*---------------------------------------------------------------------------*/
 
 #include "demCoupling.H"
+#include "couplingFatal.H"
+#include "soilcfd/mesh_cover.hpp"
 
 #include <cstdio>
+
+// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
+
+namespace
+{
+
+// Grains of one kind outside the mesh, over all ranks: their number, and the first by id
+// with its position
+struct OutsideGrains
+{
+    Foam::label count = 0;
+    double firstId = 1e300;
+    double x[3] = {0, 0, 0};
+
+    void add(const double id, const double* p)
+    {
+        ++count;
+        if (id < firstId)
+        {
+            firstId = id;
+            for (int k = 0; k < 3; ++k) x[k] = p[k];
+        }
+    }
+
+    void reduce()
+    {
+        count = Foam::returnReduce(count, Foam::sumOp<Foam::label>());
+        struct IdOnRank
+        {
+            double id;
+            int rank;
+        };
+        const IdOnRank mine{firstId, Foam::Pstream::myProcNo()};
+        IdOnRank best;
+        MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, MPI_COMM_WORLD);
+        firstId = best.id;
+        if (Foam::Pstream::parRun())
+        {
+            MPI_Bcast(x, 3, MPI_DOUBLE, best.rank, MPI_COMM_WORLD);
+        }
+    }
+
+    std::string describe(const Foam::label total, const Foam::boundBox& bb) const
+    {
+        char line[320];
+        std::snprintf
+        (
+            line, sizeof line,
+            "%d of %d grains lie outside the CFD mesh at the start (first: id %.0f at"
+            " (%g, %g, %g) m; mesh from (%g, %g, %g) to (%g, %g, %g) m)",
+            int(count), int(total), firstId, x[0], x[1], x[2],
+            bb.min().x(), bb.min().y(), bb.min().z(),
+            bb.max().x(), bb.max().y(), bb.max().z()
+        );
+        return line;
+    }
+};
+
+} // End anonymous namespace
+
 
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
@@ -14,54 +76,39 @@ void Foam::demCoupling::reportGrainsOutside
     const soilcfd::LocalParticles& local
 ) const
 {
-    // After the first sampling a grain's record names its cell, 0 if none holds it
-    label outside = 0;
-    long long firstId = -1;
-    double x[3] = {0, 0, 0};
+    // After the first sampling a grain's record names its cell, 0 if none holds it.
+    // Outside the mesh, a grain above it falls in (air above the water); one beside or
+    // below it never does.
+    const soilcfd::Vec3 g = dem_->gravityVector();
+    OutsideGrains above, beside;
     for (int i = 0; i < local.count; ++i)
     {
         const double* f = local.fluid + i*soilcfd::FluidRecord::size;
         if (f[soilcfd::FluidRecord::Cell] != 0) continue;
-        ++outside;
-        const long long id = local.id ? local.id[i] : i + 1;
-        if (firstId < 0 || id < firstId)
-        {
-            firstId = id;
-            for (int k = 0; k < 3; ++k) x[k] = local.x[3*i + k];
-        }
+        const double id = local.id ? double(local.id[i]) : double(i + 1);
+        const double* p = local.x + 3*i;
+        if (soilcfd::fallsIntoBox(soilcfd::load3(p), g, meshBox_)) above.add(id, p);
+        else beside.add(id, p);
     }
+    above.reduce();
+    beside.reduce();
     const label total = label(dem_->globalCount());
-    outside = returnReduce(outside, sumOp<label>());
-    if (outside == 0)
-    {
-        return;
-    }
-    // The first grain by id over all ranks, and its position
-    struct IdOnRank
-    {
-        double id;
-        int rank;
-    };
-    const IdOnRank mine{firstId < 0 ? 1e300 : double(firstId), Pstream::myProcNo()};
-    IdOnRank best;
-    MPI_Allreduce(&mine, &best, 1, MPI_DOUBLE_INT, MPI_MINLOC, MPI_COMM_WORLD);
-    if (Pstream::parRun())
-    {
-        MPI_Bcast(x, 3, MPI_DOUBLE, best.rank, MPI_COMM_WORLD);
-    }
     const boundBox& bb = mesh_.bounds();
-    char line[512];
-    std::snprintf
-    (
-        line, sizeof line,
-        "%d of %d grains lie outside the CFD mesh at the start (first: id %.0f at"
-        " (%g, %g, %g) m; mesh from (%g, %g, %g) to (%g, %g, %g) m). They feel no fluid"
-        " until they enter it, which is right for grains in air above the water. If they"
-        " should be in the fluid, make the mesh cover the DEM region or move the grains",
-        int(outside), int(total), best.id, x[0], x[1], x[2],
-        bb.min().x(), bb.min().y(), bb.min().z(), bb.max().x(), bb.max().y(), bb.max().z()
-    );
-    Info<< nl << "Warning: " << line << nl << endl;
+    if (beside.count > 0)
+    {
+        couplingFatal
+        (
+            beside.describe(total, bb) + ", beside or below it: they would never reach"
+            " the fluid. Make the mesh cover the DEM region or move the grains"
+        );
+    }
+    if (above.count > 0)
+    {
+        Info<< nl << "Warning: " << above.describe(total, bb).c_str()
+            << ", above it: they feel no fluid until they fall into it, which is right"
+               " for grains in air above the water. If they should be in the fluid,"
+               " make the mesh cover the DEM region or move the grains" << nl << endl;
+    }
 }
 
 

@@ -176,8 +176,14 @@ expect_error grain_lost_mid_run \
        if [ "$rows" -gt 400 ]; then echo "ok   grain_lost_mid_run: $rows trajectory rows kept"; passed=$((passed + 1))
        else fail grain_lost_mid_run "trajectory rows lost ($rows)"; fi; }
 
-# --- grains outside the mesh at the start: a warning with the counts (the settling sphere
-# is released in air above the water), and the run goes on (exit 0)
+# --- a mesh that does not cover the grains (narrower than the DEM box): the sphere would
+# fall dry beside it
+expect_error mesh_beside_grains "sed -i 's/^width .*/width   0.02;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1" \
+  "1 of 1 grains lie outside the CFD mesh at the start (first: id 1 at (0.021, 0.021, 0.14) m; mesh from (0, 0, 0) to (0.02, 0.02, 0.12) m), beside or below it" \
+  "Make the mesh cover the DEM region or move the grains"
+
+# --- grains above the mesh at the start: a warning with the counts (the settling sphere is
+# released in air above the water), and the run goes on (exit 0)
 name=grains_outside_mesh_warning
 prepare $name "$(set_cd endTime 0.005)"
 run_logged $name "$SOILFOAM"

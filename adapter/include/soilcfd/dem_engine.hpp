@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "soilcfd/formulation.hpp"
+#include "soilcfd/vec3.hpp"
 
 namespace soilcfd {
 
@@ -56,6 +57,8 @@ class DemEngine {
   virtual std::string fixCommand() const = 0;   // for messages: "fix cfd all couple/soil ..."
   virtual bool implicitDrag() const = 0;        // the fix's `implicit`
   virtual double gravity() const = 0;           // |g| of the script's fix gravity [m/s^2], 0 if none
+  // g of the script's fix gravity [m/s^2] (zeros if none), once LIGGGHTS is set up (prepare)
+  virtual Vec3 gravityVector() const { return {}; }
   // Fluid properties the per-step drag needs; set once by the CFD side.
   virtual void setFluidProperties(double rhoFluid, double mu) = 0;
   // Sets the DEM up for the coupled runs without advancing it; once, before the first
