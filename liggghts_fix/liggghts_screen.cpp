@@ -8,6 +8,7 @@
 #include <sys/types.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <cstring>
 
 namespace {
@@ -23,9 +24,15 @@ Screen gScreen;
 
 bool startsWith(const std::string &s, const char *prefix) { return s.compare(0, std::strlen(prefix), prefix) == 0; }
 
+// Started by mpirun: read before main, because MPI_Init of a process started alone sets
+// the same variables.
+const bool gStartedByMpirun = std::getenv("OMPI_COMM_WORLD_SIZE") || std::getenv("PMIX_RANK");
+
 // stdout and stderr are one file (a terminal, or `> log 2>&1`): a line written to both
-// would be seen twice.
+// would be seen twice. Under mpirun each rank's two streams are pipes that end on the
+// same terminal or file: counted as one.
 bool stdoutIsStderr() {
+  if (gStartedByMpirun) return true;
   struct stat out, err;
   if (fstat(STDOUT_FILENO, &out) != 0 || fstat(STDERR_FILENO, &err) != 0) return false;
   return out.st_dev == err.st_dev && out.st_ino == err.st_ino;
@@ -43,7 +50,8 @@ bool printedByTheFix(const std::string &line) {
 void showError(const std::string &line) {
   std::fflush(stdout);
   const bool same = stdoutIsStderr();
-  if (gScreen.forward && !same) {
+  // Also in a log that stdout goes to, quiet run or not
+  if (!same) {
     std::fputs(line.c_str(), stdout);
     std::fflush(stdout);
   }

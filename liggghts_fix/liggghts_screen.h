@@ -6,7 +6,9 @@
    quiet runs the screen is not the terminal, and when stdout is piped its
    buffer is lost at MPI_Abort. This screen passes LIGGGHTS' output on to
    stdout (rank 0, outside quiet runs) and sends every error line to stderr at
-   once, after flushing stdout, under one line saying what LIGGGHTS was doing.
+   once, after flushing stdout, under one line saying what LIGGGHTS was doing
+   and the command it was executing (and to stdout too when that is another
+   file, so that a log of stdout has it).
 ------------------------------------------------------------------------- */
 
 #ifndef SOILCFD_LIGGGHTS_SCREEN_H
