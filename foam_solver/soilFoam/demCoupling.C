@@ -30,7 +30,7 @@ Foam::demCoupling::demCoupling
     ),
     rho_(rho.value()),
     mu_(rho.value()*nu.value()),
-    minPorosity_(dict_.lookupOrDefault<scalar>("minPorosity", 0.1)),
+    minPorosity_(0.1),  // checkSettings() reads and checks it
     ddtPorosity_(dict_.lookupOrDefault<Switch>("ddtPorosity", true)),
     inFluid_(0),
     clampedCells_(0),
@@ -101,7 +101,8 @@ void Foam::demCoupling::mapToCells
     }
     catch (const std::runtime_error& e)
     {
-        couplingFatal(std::string(e.what()) + " at t = " + mesh_.time().timeName());
+        // Some of these faults are one rank's own (a particle's), so not collective
+        couplingAbort(std::string(e.what()) + " at t = " + mesh_.time().timeName());
     }
     inFluid_ = label(map_->particlesInFluid());
 
@@ -154,6 +155,7 @@ void Foam::demCoupling::initialise(volScalarField& n, const volScalarField& p)
         dem_->prepare();
     }
     mapToCells(n, nullptr, nullptr);
+    reportGrainsOutside(dem_->particles());
     // The adaptive interval's pressure change compares with the field of the step before:
     // at a restart that is the field read, as the uninterrupted run had it.
     pressureBefore_ = p.primitiveField();
@@ -169,7 +171,14 @@ void Foam::demCoupling::evolve
 {
     {
         soilcfd::Timers::Scope t(timers_, soilcfd::Phase::DEM);
-        dem_->run(nextSteps_);
+        try
+        {
+            dem_->run(nextSteps_);
+        }
+        catch (const soilcfd::RunError& e)
+        {
+            couplingFatal(e.what());
+        }
     }
     lastSteps_ = nextSteps_;
     demStepsRun_ += lastSteps_;

@@ -18,6 +18,11 @@ Description
         demVariables  { name value; }    // passed to LIGGGHTS as -var name value
         adaptiveCoupling { minSteps 10; maxSteps 1000; ... }  // optional: the
                                          // interval from the measured rates (README)
+        demPreRun     off;               // on: the script may run the DEM before
+                                         // the coupling (a stage preparing the grains)
+
+    Every number is checked for NaN, infinity and range, and a keyword given
+    twice is an error (caseChecks.H).
 
     Restart: at every write time the DEM state goes to demRestart/<time>.restart
     in the case, with <time>.coupling and, written last, <time>.manifest (sizes,
@@ -115,8 +120,13 @@ class demCoupling
             const std::string& where
         );
 
-        //- The keywords of couplingProperties and minPorosity (fatal if wrong)
-        void checkSettings() const;
+        //- The keywords of couplingProperties, none twice, and minPorosity (fatal
+        //  if wrong)
+        void checkSettings();
+
+        //- Grains that no cell holds at the start: a warning with their count, the
+        //  first one and the mesh's bounds (grains in air above the water are normal)
+        void reportGrainsOutside(const soilcfd::LocalParticles& local) const;
 
         //- The script, its log and demVariables (all digits), and the restart
         //  variables the script reads (restarted, restart_file)

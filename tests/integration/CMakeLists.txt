@@ -16,6 +16,10 @@ add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${
 # nothing created or deleted; two smoke runs into an unusual folder (allrun_faults.sh)
 add_test(NAME allrun_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/allrun_faults.sh ${OUT}/allrun-faults)
 set_tests_properties(allrun_faults PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 300)
+# Faults at launch and during the run (numbers, keywords twice, MPI launch, scripts that
+# cannot be coupled, grains outside the mesh or lost, LIGGGHTS' errors): one clear message each
+add_test(NAME launch_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_faults.sh ${OUT}/launch-faults)
+set_tests_properties(launch_faults PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 900)
 
 set_tests_properties(settling_smoke_parallel settling_general_locate PROPERTIES DEPENDS settling_smoke_serial)
 set_tests_properties(settling_smoke_serial settling_smoke_model_A settling_smoke_parallel bad_input

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "soilcfd/formulation.hpp"
+#include "soilcfd/vec3.hpp"
 
 namespace soilcfd {
 
@@ -37,6 +38,7 @@ struct LocalParticles {
   const double* v = nullptr;       // 3 per particle [m/s]
   const double* radius = nullptr;  // 1 per particle [m]
   const double* mass = nullptr;    // 1 per particle [kg]
+  const int* id = nullptr;         // 1 per particle: the DEM's id (for messages)
   const double* drag = nullptr;    // DragRecord::size per particle
   double* fluid = nullptr;         // FluidRecord::size per particle
   int stepsAccumulated = 0;        // DEM steps summed into `drag`
@@ -57,12 +59,15 @@ class DemEngine {
   virtual std::string fixCommand() const = 0;   // for messages: "fix cfd all couple/soil ..."
   virtual bool implicitDrag() const = 0;        // the fix's `implicit`
   virtual double gravity() const = 0;           // |g| of the script's fix gravity [m/s^2], 0 if none
+  // g of the script's fix gravity [m/s^2] (zeros if none), once LIGGGHTS is set up (prepare)
+  virtual Vec3 gravityVector() const { return {}; }
   // Fluid properties the per-step drag needs; set once by the CFD side.
   virtual void setFluidProperties(double rhoFluid, double mu) = 0;
   // Sets the DEM up for the coupled runs without advancing it; once, before the first
   // exchange (which must come after it).
   virtual void prepare() = 0;
-  // Advances the DEM by `steps` steps (resets the drag accumulators first).
+  // Advances the DEM by `steps` steps (resets the drag accumulators first); throws RunError
+  // if grains were lost on the way.
   virtual void run(int steps) = 0;
   virtual LocalParticles particles() = 0;
   // Number of coupled particles over all ranks.
