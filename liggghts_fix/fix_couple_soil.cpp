@@ -114,8 +114,10 @@ void FixCoupleSoil::init()
     fail(std::string("the script's units are '") + update->unit_style +
          "', the coupling works in SI (the mesh, transportProperties); write 'units si' in the script");
 
-  // Gravity comes from the script's own 'fix gravity', so it is stated once.
-  double gravity[3] = {0.0, 0.0, 0.0};
+  // Gravity comes from the script's own 'fix gravity', so it is stated once. Its vector is
+  // read at each sub-cycle's start (begin_subcycle): that fix may be initialised after this
+  // one, and its magnitude may be a variable.
+  gravity_fix = NULL;
   std::string gravityIds;
   int self = -1;
   for (int i = 0; i < modify->nfix; i++) {
@@ -125,20 +127,34 @@ void FixCoupleSoil::init()
       if (!gravityIds.empty())
         fail("more than one 'fix gravity' (" + gravityIds + ", " + other->id +
              "): buoyancy needs one gravity vector; keep one");
-      static_cast<FixGravity *>(other)->get_gravity(gravity);
+      gravity_fix = static_cast<FixGravity *>(other);
       gravityIds = other->id;
     }
-    // A fix that zeroes forces only holds the grains against the fluid's force if it acts
-    // after this one (LIGGGHTS applies post-force fixes in the order they were defined).
-    if (self < 0 && (strcmp(other->style, "freeze") == 0 || strcmp(other->style, "setforce") == 0))
+    // A fix that zeroes forces only holds integrated grains against the fluid's force if it
+    // acts after this one (LIGGGHTS applies post-force fixes in the order they were defined).
+    if (self < 0 && (strcmp(other->style, "freeze") == 0 || strcmp(other->style, "setforce") == 0) &&
+        integrated(other->groupbit))
       fail(std::string("'fix ") + other->id + " " + other->style + "' is defined before this fix, so the fluid's "
-           "force is added after it has zeroed the forces and the grains move; define it after the "
-           "couple/soil fix");
+           "force is added after it has zeroed the forces and the grains it holds move; define it after "
+           "the couple/soil fix");
   }
-  drag_->setGravity(gravity);
   if (drag_->options().buoyancy && gravityIds.empty())
     fail("buoyancy needs the gravity vector: add 'fix ID all gravity MAG vector X Y Z' "
          "before this fix, or set 'buoyancy no'");
+}
+
+// Whether some grain of the group `groupbit` is also moved by a time integrator.
+bool FixCoupleSoil::integrated(int groupbit) const
+{
+  int integrators = 0;
+  for (int i = 0; i < modify->nfix; i++)
+    if (modify->fix[i]->time_integrate) integrators |= modify->fix[i]->groupbit;
+  int local = 0;
+  for (int i = 0; i < atom->nlocal && !local; i++)
+    if ((atom->mask[i] & groupbit) && (atom->mask[i] & integrators)) local = 1;
+  int any = 0;
+  MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, world);
+  return any != 0;
 }
 
 void FixCoupleSoil::setup(int)
@@ -171,6 +187,9 @@ void FixCoupleSoil::post_force(int)
 // sub-cycle is worked out here once per grain, not at every DEM step (grain_drag.hpp).
 void FixCoupleSoil::begin_subcycle()
 {
+  double gravity[3] = {0.0, 0.0, 0.0};
+  if (gravity_fix) gravity_fix->get_gravity(gravity);
+  drag_->setGravity(gravity);
   const int n = atom->nlocal;
   for (int i = 0; i < n; i++) drag_->begin(fluid[i], record[i], grain(i), nsteps);
   nsteps = 0;

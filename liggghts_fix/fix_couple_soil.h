@@ -61,7 +61,7 @@ class FixCoupleSoil : public Fix {
   int every() const { return every_; }
   soilcfd::Formulation model() const { return drag_->options().model; }
   bool implicit_drag() const { return drag_->options().implicit; }
-  double gravity_magnitude() const { return drag_->gravityMagnitude(); }
+  double gravity_magnitude() const { return drag_->gravityMagnitude(); }  // as of the last sub-cycle
   const std::string &command() const { return command_; }
   double *fluid_data() { return fluid ? fluid[0] : nullptr; }
   const double *drag_data() const { return record ? record[0] : nullptr; }
@@ -71,12 +71,14 @@ class FixCoupleSoil : public Fix {
   void apply(bool accumulate);
   soilcfd::Grain grain(int i) const;
   void left_box(int i, int axis);
+  bool integrated(int groupbit) const;
   void warn_explicit(int i);
   [[noreturn]] void fail(const std::string &msg);
 
   int every_;                         // DEM steps per CFD step
   std::unique_ptr<soilcfd::GrainDrag> drag_;  // the per-grain physics (adapter, grain_drag.hpp)
   bool warned_explicit;               // warn_explicit() said it already
+  class FixGravity *gravity_fix;      // the script's fix gravity (init), NULL if none
   std::string command_;
 
   double **fluid;                     // per atom: soilcfd::FluidRecord (written by the adapter)

@@ -177,7 +177,9 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     // write_restart neither checks its fwrite nor its fclose, and stops the process if it
     // cannot open the file: soilFoam proves the folder writable before, and checks and
     // renames the (temporary) file after.
-    quiet([&] { lmp_->input->one(("write_restart " + file).c_str()); });
+    // Quoted: a '#' or a space in the case's path is then part of the name (soilFoam refuses
+    // the characters quotes cannot protect: demCoupling::checkSettings).
+    quiet([&] { lmp_->input->one(("write_restart \"" + file + "\"").c_str()); });
     // write_restart re-initialises LIGGGHTS and migrates particles between ranks, so the
     // neighbour lists of the last run are stale: the next run sets up again.
     setupNeeded_ = true;

@@ -33,6 +33,10 @@ std::string formatNumber(double x) {
   if (std::isnan(x)) return "nan";
   if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
   char buf[32];
+  if (x == std::floor(x) && std::fabs(x) < 1e15) {  // whole numbers as such: 1000000, not 1e+06
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+    return buf;
+  }
   for (int digits = 6; digits <= 17; ++digits) {
     std::snprintf(buf, sizeof buf, "%.*g", digits, x);
     if (std::strtod(buf, nullptr) == x) break;

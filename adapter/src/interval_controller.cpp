@@ -27,17 +27,42 @@ const char* toString(IntervalLimit l) {
   return "?";
 }
 
+AdaptiveSettings::AdaptiveSettings()
+    : AdaptiveSettings(adaptiveCouplingSettings().parse({}, adaptiveCouplingSettings().name())) {}
+
+AdaptiveSettings::AdaptiveSettings(const Settings& v)
+    : minSteps(static_cast<int>(v.integer("minSteps"))),
+      maxSteps(static_cast<int>(v.integer("maxSteps"))),
+      particleCourant(v.real("particleCourant")),
+      fluidCourant(v.real("fluidCourant")),
+      forceChange(v.real("forceChange")),
+      porosityChange(v.real("porosityChange")),
+      pressureChange(v.real("pressureChange")),
+      maxTauRatio(v.real("maxTauRatio")),
+      growth(v.real("growth")) {}
+
+// Each value against its declared range (values set in code skip the parser), then what
+// depends on two of them.
 void AdaptiveSettings::validate(const std::string& where) const {
-  requireInteger(where, "minSteps", minSteps, Range::atLeast(1), "DEM steps per CFD step");
+  const SettingTable& t = adaptiveCouplingSettings();
+  auto check = [&](const char* key, double x) {
+    const Setting& s = *t.find(key);
+    if (s.kind == SettingKind::Integer)
+      requireInteger(where, key, x, s.range, s.doc);
+    else
+      requireNumber(where, key, x, s.range, s.doc);
+  };
+  check("minSteps", minSteps);
+  check("maxSteps", maxSteps);
+  check("particleCourant", particleCourant);
+  check("fluidCourant", fluidCourant);
+  check("forceChange", forceChange);
+  check("porosityChange", porosityChange);
+  check("pressureChange", pressureChange);
+  check("maxTauRatio", maxTauRatio);
+  check("growth", growth);
   if (maxSteps < minSteps)
     throw ConfigError(where + ": maxSteps must be an integer >= minSteps (" + std::to_string(minSteps) + ")");
-  requireNumber(where, "particleCourant", particleCourant, Range::above(0), "cells per coupling step");
-  requireNumber(where, "fluidCourant", fluidCourant, Range::above(0));
-  requireNumber(where, "forceChange", forceChange, Range::above(0), "buoyant weights per coupling step");
-  requireNumber(where, "porosityChange", porosityChange, Range::open(0, 1), "per coupling step");
-  requireNumber(where, "pressureChange", pressureChange, Range::above(0), "relative change per coupling step");
-  requireNumber(where, "maxTauRatio", maxTauRatio, Range::above(0), "interval / tau_eff");
-  requireNumber(where, "growth", growth, Range::above(1), "largest factor from one interval to the next");
 }
 
 IntervalChoice IntervalController::next(const CouplingRates& r, int lastSteps) const {

@@ -24,20 +24,15 @@ Setting declared(std::string name, SettingKind kind, std::string def, std::strin
 }
 }  // namespace
 
-Setting integerSetting(std::string name, std::string def, double lo, double hi, std::string unit, std::string doc) {
+Setting integerSetting(std::string name, std::string def, Range range, std::string unit, std::string doc) {
   Setting s = declared(std::move(name), SettingKind::Integer, std::move(def), std::move(unit), std::move(doc));
-  s.lo = lo;
-  s.hi = hi;
+  s.range = range;
   return s;
 }
 
-Setting realSetting(std::string name, std::string def, double lo, double hi, bool loOpen, bool hiOpen,
-                    std::string unit, std::string doc) {
+Setting realSetting(std::string name, std::string def, Range range, std::string unit, std::string doc) {
   Setting s = declared(std::move(name), SettingKind::Real, std::move(def), std::move(unit), std::move(doc));
-  s.lo = lo;
-  s.hi = hi;
-  s.loOpen = loOpen;
-  s.hiOpen = hiOpen;
+  s.range = range;
   return s;
 }
 
@@ -64,41 +59,33 @@ Setting textSetting(std::string name, std::string def, std::string doc, bool req
   return s;
 }
 
+Setting required(Setting s) {
+  s.required = true;
+  return s;
+}
+
 Setting dictionarySetting(std::string name, std::string doc) {
   return declared(std::move(name), SettingKind::Dictionary, "", "", std::move(doc));
+}
+
+Setting listSetting(std::string name, std::string unit, std::string doc) {
+  return declared(std::move(name), SettingKind::List, "", std::move(unit), std::move(doc));
 }
 
 // ---- reading ----
 
 namespace {
 
-std::string number(double x) {
-  std::ostringstream os;
-  os.precision(12);
-  os << x;
-  return os.str();
-}
-
-bool parseInteger(const std::string& text, long long& out) {
+// The number a user wrote: a decimal or a word for a non-finite one (which the range check
+// then names); false for anything else.
+bool parseNumber(const std::string& text, double& out) {
   if (text.empty()) return false;
-  char* end = nullptr;
-  errno = 0;
-  out = std::strtoll(text.c_str(), &end, 10);
-  return errno == 0 && *end == '\0';
-}
-
-bool parseReal(const std::string& text, double& out) {
-  if (text.empty()) return false;
+  if (parseNonFiniteWord(text, out)) return true;
   char* end = nullptr;
   errno = 0;
   out = std::strtod(text.c_str(), &end);
-  return *end == '\0' && std::isfinite(out) && errno != ERANGE;
-}
-
-bool inRange(const Setting& s, double x) {
-  const bool aboveLo = s.loOpen ? x > s.lo : x >= s.lo;
-  const bool belowHi = s.hiOpen ? x < s.hi : x <= s.hi;
-  return aboveLo && belowHi;
+  if (errno == ERANGE && std::fabs(out) > 1.0) out = out > 0 ? HUGE_VAL : -HUGE_VAL;
+  return *end == '\0';
 }
 
 int switchValue(const std::string& word) {
@@ -121,28 +108,15 @@ std::string choiceList(const Setting& s, bool withWords) {
 }  // namespace
 
 std::string SettingTable::expected(const Setting& s) {
+  const std::string r = s.range.describe();
   switch (s.kind) {
-    case SettingKind::Integer:
-    case SettingKind::Real: {
-      const bool integer = s.kind == SettingKind::Integer;
-      std::string what = integer ? "an integer" : "a finite number";
-      const bool hasLo = std::isfinite(s.lo), hasHi = std::isfinite(s.hi);
-      if (hasLo && hasHi)
-        what += std::string(" in ") + (s.loOpen ? "(" : "[") + number(s.lo) + ", " + number(s.hi) + (s.hiOpen ? ")" : "]");
-      else if (hasLo)
-        what += std::string(s.loOpen ? " > " : " >= ") + number(s.lo);
-      else if (hasHi)
-        what += std::string(s.hiOpen ? " < " : " <= ") + number(s.hi);
-      return what;
-    }
-    case SettingKind::Switch:
-      return s.switchWords[0] + " or " + s.switchWords[1];
-    case SettingKind::Choice:
-      return "one of " + choiceList(s, true);
-    case SettingKind::Text:
-      return "a word or a quoted string";
-    case SettingKind::Dictionary:
-      return "a sub-dictionary { ... }";
+    case SettingKind::Integer: return "a whole number" + (r.empty() ? "" : " " + r);
+    case SettingKind::Real: return "a finite number" + (r.empty() ? "" : " " + r);
+    case SettingKind::Switch: return s.switchWords[0] + " or " + s.switchWords[1];
+    case SettingKind::Choice: return "one of " + choiceList(s, true);
+    case SettingKind::Text: return "a word or a quoted string";
+    case SettingKind::Dictionary: return "a sub-dictionary { ... }";
+    case SettingKind::List: return "a list ( ... )";
   }
   return "";
 }
@@ -168,6 +142,7 @@ std::string SettingTable::allowedList() const {
       case SettingKind::Choice: list += " " + choiceList(s, false); break;
       case SettingKind::Text: list += " NAME"; break;
       case SettingKind::Dictionary: list += " { }"; break;
+      case SettingKind::List: list += " ( )"; break;
     }
     if (!s.defaultValue.empty()) list += " (default " + s.defaultValue + ")";
   }
@@ -183,20 +158,22 @@ Settings SettingTable::parse(const std::vector<std::pair<std::string, std::strin
     if (!s) throw ConfigError(where + ": unknown keyword '" + key + "'; " + allowedList());
     if (out.given(key))
       throw ConfigError(where + ": keyword '" + key + "' is given twice; give it once");
-    const std::string bad = where + ": " + key + " '" + value + "': expected " + expected(*s) + " (" + s->doc + ")";
+    const std::string meaning = s->unit.empty() ? s->doc : s->doc + ", " + s->unit;
+    const std::string notAllowed =
+        where + ": " + key + " = '" + value + "' is not allowed: it must be " + expected(*s) + " (" + meaning + ")";
     switch (s->kind) {
-      case SettingKind::Integer: {
-        long long n = 0;
-        if (!parseInteger(value, n) || !inRange(*s, static_cast<double>(n))) throw ConfigError(bad);
-        break;
-      }
+      case SettingKind::Integer:
       case SettingKind::Real: {
         double x = 0.0;
-        if (!parseReal(value, x) || !inRange(*s, x)) throw ConfigError(bad);
+        if (!parseNumber(value, x)) throw ConfigError(notAllowed);
+        if (s->kind == SettingKind::Integer)
+          requireInteger(where, key, x, s->range, meaning);
+        else
+          requireNumber(where, key, x, s->range, meaning);
         break;
       }
       case SettingKind::Switch:
-        if (switchValue(value) < 0) throw ConfigError(bad);
+        if (switchValue(value) < 0) throw ConfigError(notAllowed);
         break;
       case SettingKind::Choice: {
         bool known = false;
@@ -206,9 +183,10 @@ Settings SettingTable::parse(const std::vector<std::pair<std::string, std::strin
         break;
       }
       case SettingKind::Text:
-        if (value.empty()) throw ConfigError(bad);
+        if (value.empty()) throw ConfigError(notAllowed);
         break;
       case SettingKind::Dictionary:
+      case SettingKind::List:
         break;
     }
     out.values_[key] = value;
@@ -228,7 +206,9 @@ const std::string& Settings::raw(const std::string& name) const {
   return it->second;
 }
 
-long long Settings::integer(const std::string& name) const { return std::strtoll(raw(name).c_str(), nullptr, 10); }
+long long Settings::integer(const std::string& name) const {
+  return static_cast<long long>(std::strtod(raw(name).c_str(), nullptr));
+}
 double Settings::real(const std::string& name) const { return std::strtod(raw(name).c_str(), nullptr); }
 bool Settings::flag(const std::string& name) const { return switchValue(raw(name)) == 1; }
 const std::string& Settings::text(const std::string& name) const { return raw(name); }
@@ -243,6 +223,9 @@ std::string SettingTable::markdown() const {
       for (const auto& v : s.values()) values += (values.empty() ? "" : ", ") + ("`" + v.first + "`");
     } else if (s.kind == SettingKind::Switch) {
       values = "`" + s.switchWords[0] + "`, `" + s.switchWords[1] + "`";
+    } else if (s.kind == SettingKind::Integer || s.kind == SettingKind::Real) {
+      const std::string r = s.range.describe();
+      values = std::string(s.kind == SettingKind::Integer ? "whole number" : "number") + (r.empty() ? "" : " " + r);
     } else {
       values = expected(s);
     }

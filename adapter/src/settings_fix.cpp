@@ -18,37 +18,22 @@ const SettingTable& fixCoupleSoilSettings() {
   static const SettingTable table(
       "fix couple/soil",
       {
-          integerSetting("every", "100", 1, 1000000, "",
-                         "DEM steps per CFD step; the only place this is set: controlDict `deltaT` must equal "
-                         "`every` × `timestep`"),
+          integerSetting("every", "100", Range::closed(1, 1000000), "",
+                         "DEM steps per CFD step; controlDict `deltaT` must equal `every` x `timestep`"),
           choiceSetting("model", "B",
                         {{"A", "fluid -n grad p, particle drag n^(2-chi) and -V grad p"},
                          {"B", "fluid -grad p, particle drag n^(1-chi) and Archimedes buoyancy"}},
-                        "formulation: which pressure force the fluid and the particles carry (README, How it works)"),
-          choiceSetting("drag", "difelice", ChoiceList(dragLaws),
-                        "drag law (registry: a new law is one file in `adapter/src/`)"),
+                        "formulation: the pressure force the fluid and the particles carry"),
+          choiceSetting("drag", "difelice", ChoiceList(dragLaws), "drag law"),
           switchSetting("buoyancy", "yes",
-                        "Archimedes force −ρ_f V g (and −V∇p′ in model A); needs a `fix gravity`, whose vector it "
-                        "uses"),
+                        "Archimedes force -rho_f V g (and -V grad p' in model A); needs a `fix gravity`"),
           switchSetting("implicit", "yes",
-                        "drag in velocity Verlet's half-kick taken backward-Euler with the grain's other forces "
-                        "balanced as at a steady state: F = (1 − θ) β (u* − v) + θ F_last, θ = k/(1 + k), "
-                        "k = βΔt·Gain/2m. A grain whose velocity does not change (resting on contacts, frozen, at "
-                        "its terminal velocity) receives exactly the closure's β (u* − v) for any Δt/τ_eff; it "
-                        "never overshoots the fluid velocity, and with stiff contacts it stays bounded where "
-                        "scaling β alone by 1/(1 + k) diverges (`adapter/include/soilcfd/grain_drag.hpp`). Same "
-                        "as explicit when βΔt/m ≪ 1"),
+                        "drag integrated implicitly in velocity Verlet's half-kick, exact at a steady state"),
           switchSetting("continuity", "yes",
-                        "over the sub-cycle the fluid velocity a particle sees answers its own change of velocity "
-                        "as the mixture's continuity requires: U* = U_n − (1 − n)/n (v − v_n), v_n its velocity "
-                        "at the sub-cycle's start. No effect at a steady state or in dilute flow; it keeps a "
-                        "packing of n < 0.5 stable with intervals of many τ_eff (README, Numerical stability)"),
-          realSetting("slip_tol", "1e-3", 0.0, 0.1, false, true, "",
-                      "the drag law is evaluated again only when the particle's slip leaves a window around the "
-                      "slip of its last evaluation in the sub-cycle, sized from the law's sensitivity "
-                      "dlnβ/dln(slip) so that the drag force errs by about `slip_tol` of the larger of the drag "
-                      "and the grain's buoyant weight. 0 evaluates it every DEM step. soilFoam's end-of-run "
-                      "report gives the share of grain-steps that evaluated it"),
+                        "the fluid velocity a particle sees answers its own change of velocity over the "
+                        "sub-cycle, as the mixture's continuity requires"),
+          realSetting("slip_tol", "1e-3", Range::closedOpen(0.0, 0.1), "",
+                      "drag law evaluated again once the force would change by this fraction; 0: every step"),
       });
   return table;
 }

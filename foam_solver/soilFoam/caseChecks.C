@@ -108,6 +108,43 @@ Foam::scalar Foam::caseChecks::checkedNumber
 }
 
 
+soilcfd::Settings Foam::caseChecks::readSettings
+(
+    const dictionary& dict,
+    const soilcfd::SettingTable& table,
+    const std::string& where
+)
+{
+    std::vector<std::pair<std::string, std::string>> given;
+    for (const entry& e : dict)
+    {
+        const std::string key(e.keyword());
+        const soilcfd::Setting* s = table.find(key);
+        std::string value;
+        if (e.isDict())
+        {
+            value = "{ }";
+        }
+        else if
+        (
+            s && (s->kind == soilcfd::SettingKind::Integer || s->kind == soilcfd::SettingKind::Real)
+        )
+        {
+            value = soilcfd::formatNumber(readNumber(dict, e.keyword(), where));
+        }
+        else
+        {
+            const ITstream& is = e.stream();
+            if (is.size() == 1 && is[0].isWord()) value = is[0].wordToken();
+            else if (is.size() == 1 && is[0].isString()) value = is[0].stringToken();
+            else value = written(is);
+        }
+        given.emplace_back(key, value);
+    }
+    return table.parse(given, where);
+}
+
+
 void Foam::caseChecks::checkNoDuplicates
 (
     const fileName& file,
@@ -235,20 +272,7 @@ void Foam::caseChecks::checkControlDict(const fileName& caseDir)
 
 void Foam::caseChecks::checkTransportProperties(const dictionary& dict)
 {
-    const std::string where("constant/transportProperties");
-    using soilcfd::Range;
-    readNumber(dict, "nu", where);
-    readNumber(dict, "rho", where);
-    checkedNumber
-    (
-        dict, "nu", where, 0, Range::above(0),
-        "kinematic viscosity of the pore fluid, m^2/s; water at 20 C: 1e-06"
-    );
-    checkedNumber
-    (
-        dict, "rho", where, 0, Range::above(0),
-        "density of the pore fluid, kg/m^3; water: 1000"
-    );
+    readSettings(dict, soilcfd::transportPropertiesSettings(), "constant/transportProperties");
 }
 
 

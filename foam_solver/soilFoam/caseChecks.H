@@ -24,6 +24,7 @@ SourceFiles
 #include <string>
 
 #include "soilcfd/checks.hpp"
+#include "soilcfd/settings.hpp"
 
 namespace Foam
 {
@@ -53,6 +54,16 @@ scalar checkedNumber
     const scalar fallback,
     const soilcfd::Range& range,
     const std::string& meaning
+);
+
+//- The entries of `dict` read against their declaration (soilcfd/settings.hpp):
+//  unknown keywords, kinds, ranges (NaN and infinity named as such), required
+//  ones. Throws soilcfd::ConfigError naming `where`.
+soilcfd::Settings readSettings
+(
+    const dictionary& dict,
+    const soilcfd::SettingTable& table,
+    const std::string& where
 );
 
 //- A keyword given twice in `file`, at any level: throws ConfigError naming it

@@ -30,8 +30,8 @@ Foam::demCoupling::demCoupling
     ),
     rho_(rho.value()),
     mu_(rho.value()*nu.value()),
-    minPorosity_(0.1),  // checkSettings() reads and checks it
-    ddtPorosity_(dict_.lookupOrDefault<Switch>("ddtPorosity", true)),
+    minPorosity_(0),  // checkSettings() reads and checks these two
+    ddtPorosity_(true),
     inFluid_(0),
     clampedCells_(0),
     steps_(0),
@@ -155,7 +155,6 @@ void Foam::demCoupling::initialise(volScalarField& n, const volScalarField& p)
         dem_->prepare();
     }
     mapToCells(n, nullptr, nullptr);
-    reportGrainsOutside(dem_->particles());
     // The adaptive interval's pressure change compares with the field of the step before:
     // at a restart that is the field read, as the uninterrupted run had it.
     pressureBefore_ = p.primitiveField();
@@ -228,6 +227,12 @@ void Foam::demCoupling::sampleFluid
     catch (const std::runtime_error& e)
     {
         couplingFatal(std::string(e.what()) + " at t = " + mesh_.time().timeName());
+    }
+    // The first sampling names each grain's cell (0: none holds it)
+    if (!checkedCover_)
+    {
+        checkedCover_ = true;
+        reportGrainsOutside(dem_->particles());
     }
 }
 

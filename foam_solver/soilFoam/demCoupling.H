@@ -75,6 +75,12 @@ class demCoupling
         IOdictionary dict_;
         const scalar rho_;
         const scalar mu_;
+        //- couplingProperties as read and checked (checkSettings)
+        soilcfd::Settings settings_;
+
+        //- The grains outside the mesh were reported (at the first sampleFluid)
+        bool checkedCover_ = false;
+
         scalar minPorosity_;
         bool ddtPorosity_;
 
@@ -111,17 +117,9 @@ class demCoupling
 
     // Private Member Functions
 
-        //- Unknown keywords of `dict` are typos: name them (in `where`) and list the
-        //  allowed ones
-        static void checkKeywords
-        (
-            const dictionary& dict,
-            const wordList& allowed,
-            const std::string& where
-        );
-
-        //- The keywords of couplingProperties, none twice, and minPorosity (fatal
-        //  if wrong)
+        //- couplingProperties read against its declaration (settings_case.cpp):
+        //  no unknown keyword, none twice, every value of its kind and range
+        //  (fatal if wrong)
         void checkSettings();
 
         //- Grains that no cell holds at the start: a warning with their count, the

@@ -13,46 +13,7 @@
 
 #include "IFstream.H"
 
-// * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
-
-namespace
-{
-
-const Foam::wordList allowedKeywords
-({
-    "demScript", "voidFraction", "locate", "minPorosity", "ddtPorosity",
-    "quietDem", "demLog", "demVariables", "adaptiveCoupling", "demPreRun"
-});
-
-const Foam::wordList adaptiveKeywords
-({
-    "minSteps", "maxSteps", "particleCourant", "fluidCourant", "forceChange",
-    "porosityChange", "pressureChange", "maxTauRatio", "growth", "events"
-});
-
-} // End anonymous namespace
-
-
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
-
-void Foam::demCoupling::checkKeywords
-(
-    const dictionary& dict,
-    const wordList& allowed,
-    const std::string& where
-)
-{
-    for (const word& key : dict.toc())
-    {
-        if (!allowed.found(key))
-        {
-            std::string list;
-            for (const word& k : allowed) list += (list.empty() ? "" : ", ") + k;
-            couplingFatal(where + ": unknown keyword '" + key + "'; allowed: " + list);
-        }
-    }
-}
-
 
 void Foam::demCoupling::checkSettings()
 {
@@ -60,12 +21,26 @@ void Foam::demCoupling::checkSettings()
     try
     {
         caseChecks::checkNoDuplicates(dict_.objectPath(), where);
-        checkKeywords(dict_, allowedKeywords, where);
-        minPorosity_ = caseChecks::checkedNumber
+        settings_ = caseChecks::readSettings
         (
-            dict_, "minPorosity", where, 0.1, soilcfd::Range::open(0, 1),
-            "floor of the porosity in the fluid equations and the drag"
+            dict_, soilcfd::couplingPropertiesSettings(), where
         );
+        // The DEM state is written and read through LIGGGHTS commands: even quoted, it
+        // reads $ as a variable, * as the timestep and % as the processor in a name.
+        const std::string folder(restartFolder());
+        const std::string::size_type bad = folder.find_first_of("$\"*%");
+        if (bad != std::string::npos)
+        {
+            throw soilcfd::ConfigError
+            (
+                "the case's folder '" + folder + "' holds '" + folder[bad] + "', which LIGGGHTS"
+                " would read as part of a command in write_restart and read_restart ($ a"
+                " variable, * the timestep, % the processor, \" a quote); move the case to a"
+                " path without $, \", * and %"
+            );
+        }
+        minPorosity_ = settings_.real("minPorosity");
+        ddtPorosity_ = settings_.flag("ddtPorosity");
     }
     catch (const soilcfd::ConfigError& e)
     {
@@ -81,10 +56,10 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
 ) const
 {
     soilcfd::LiggghtsOptions options;
-    options.script = fileName(dict_.get<fileName>("demScript")).expand();
-    options.logFile = dict_.lookupOrDefault<fileName>("demLog", "log.liggghts");
-    options.quietRuns = dict_.lookupOrDefault<Switch>("quietDem", true);
-    options.allowPreRun = dict_.lookupOrDefault<Switch>("demPreRun", false);
+    options.script = fileName(settings_.text("demScript")).expand();
+    options.logFile = settings_.text("demLog");
+    options.quietRuns = settings_.flag("quietDem");
+    options.allowPreRun = settings_.flag("demPreRun");
     if (dict_.found("demVariables"))
     {
         const dictionary& vars = dict_.subDict("demVariables");
@@ -209,13 +184,13 @@ void Foam::demCoupling::setUpMapping()
     locator_ = soilcfd::makeLocator
     (
         view,
-        dict_.lookupOrDefault<word>("locate", "auto"),
+        settings_.text("locate"),
         "constant/couplingProperties: locate",
         MPI_COMM_WORLD
     );
     voidFraction_ = soilcfd::VoidFractionRegistry::instance().create
     (
-        dict_.lookupOrDefault<word>("voidFraction", "centre"),
+        settings_.text("voidFraction"),
         "constant/couplingProperties: voidFraction"
     );
     if (voidFraction_->needsLattice() && !locator_->lattice())
@@ -223,7 +198,7 @@ void Foam::demCoupling::setUpMapping()
         throw soilcfd::ConfigError
         (
             "constant/couplingProperties: voidFraction '"
-          + dict_.lookupOrDefault<word>("voidFraction", "centre")
+          + settings_.text("voidFraction")
           + "' needs a mesh that is a uniform box lattice of cells (blockMesh, one block)"
             " and, in parallel, pieces that are boxes of whole cells (decomposePar method"
             " simple with n dividing the cell counts); this mesh or decomposition is not one,"
@@ -248,7 +223,7 @@ void Foam::demCoupling::printSetup(const soilcfd::AdaptiveSettings& adaptive) co
     }
     Info<< nl
         << "    void fraction "
-        << dict_.lookupOrDefault<word>("voidFraction", "centre")
+        << settings_.text("voidFraction").c_str()
         << ", locate " << locator_->name()
         << ", dn/dt " << (ddtPorosity_ ? "on" : "off")
         << ", particles " << label(dem_->globalCount()) << nl << endl;
@@ -257,30 +232,12 @@ void Foam::demCoupling::printSetup(const soilcfd::AdaptiveSettings& adaptive) co
 
 soilcfd::AdaptiveSettings Foam::demCoupling::readAdaptive() const
 {
-    const word where("constant/couplingProperties: adaptiveCoupling");
+    const std::string where("constant/couplingProperties: adaptiveCoupling");
     const dictionary& d = dict_.subDict("adaptiveCoupling");
-    checkKeywords(d, adaptiveKeywords, where);
-    soilcfd::AdaptiveSettings a;
-    using caseChecks::readNumber;
-    const scalar minSteps = readNumber(d, "minSteps", where, a.minSteps);
-    const scalar maxSteps = readNumber(d, "maxSteps", where, a.maxSteps);
-    soilcfd::requireInteger
+    const soilcfd::AdaptiveSettings a
     (
-        where, "minSteps", minSteps, soilcfd::Range::atLeast(1), "DEM steps per CFD step"
+        caseChecks::readSettings(d, soilcfd::adaptiveCouplingSettings(), where)
     );
-    soilcfd::requireInteger
-    (
-        where, "maxSteps", maxSteps, soilcfd::Range::atLeast(1), "DEM steps per CFD step"
-    );
-    a.minSteps = label(minSteps);
-    a.maxSteps = label(maxSteps);
-    a.particleCourant = readNumber(d, "particleCourant", where, a.particleCourant);
-    a.fluidCourant = readNumber(d, "fluidCourant", where, a.fluidCourant);
-    a.forceChange = readNumber(d, "forceChange", where, a.forceChange);
-    a.porosityChange = readNumber(d, "porosityChange", where, a.porosityChange);
-    a.pressureChange = readNumber(d, "pressureChange", where, a.pressureChange);
-    a.maxTauRatio = readNumber(d, "maxTauRatio", where, a.maxTauRatio);
-    a.growth = readNumber(d, "growth", where, a.growth);
     for (const scalar te : d.lookupOrDefault<scalarList>("events", scalarList()))
     {
         soilcfd::requireNumber(where, "events", te, soilcfd::Range::atLeast(0), "times, s");

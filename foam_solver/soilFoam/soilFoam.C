@@ -37,6 +37,10 @@ Usage
 #include "progressLine.H"
 #include "soilcfd/errors.hpp"
 
+#include <cstdio>
+#include <cstdlib>
+#include <unistd.h>
+
 // * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * * //
 
 int main(int argc, char *argv[])
@@ -47,6 +51,7 @@ int main(int argc, char *argv[])
         " coupled in-process to LIGGGHTS (fix couple/soil)"
     );
 
+    #include "checkArguments.H"
     #include "setRootCase.H"
     #include "initMPI.H"
     #include "checkTimeControls.H"

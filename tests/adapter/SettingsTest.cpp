@@ -2,7 +2,6 @@
 // kind of bad input; the README's keyword tables are the declarations'.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -15,9 +14,9 @@ namespace {
 
 const SettingTable& table() {
   static const SettingTable t("test table", {
-                                                integerSetting("steps", "100", 1, 1000, "", "steps per thing"),
-                                                realSetting("tol", "1e-3", 0.0, 0.1, false, true, "", "a tolerance"),
-                                                realSetting("nu", "", 0.0, HUGE_VAL, true, false, "m^2/s", "viscosity"),
+                                                integerSetting("steps", "100", Range::closed(1, 1000), "", "steps per thing"),
+                                                realSetting("tol", "1e-3", Range::closedOpen(0.0, 0.1), "", "a tolerance"),
+                                                realSetting("nu", "", Range::above(0.0), "m^2/s", "viscosity"),
                                                 switchSetting("flag", "yes", "a switch"),
                                                 choiceSetting("model", "B", {{"A", "first"}, {"B", "second"}}, "model"),
                                                 textSetting("script", "", "the script", true),
@@ -47,15 +46,15 @@ TEST(Settings, DefaultsAndGivenValues) {
 TEST(Settings, NumbersMustBeFiniteAndInRange) {
   for (const char* bad : {"nan", "NaN", "inf", "-inf", "1e400", "", "0.1", "-1e-9", "1e-3x", "0.01 "}) {
     const std::string msg = errorOf({{"script", "s"}, {"tol", bad}});
-    EXPECT_NE(msg.find(std::string("where: tol '") + bad + "': expected a finite number in [0, 0.1) (a tolerance)"),
-              std::string::npos)
+    EXPECT_EQ(msg.find("where: tol = "), 0u) << bad << " -> " << msg;
+    EXPECT_NE(msg.find("is not allowed: it must be a finite number in [0, 0.1) (a tolerance)"), std::string::npos)
         << bad << " -> " << msg;
   }
-  for (const char* bad : {"0", "-5", "1001", "10.5", "ten", "1e3", "99999999999999999999"}) {
+  for (const char* bad : {"0", "-5", "1001", "10.5", "ten", "nan", "99999999999999999999"}) {
     const std::string msg = errorOf({{"script", "s"}, {"steps", bad}});
-    EXPECT_NE(msg.find("expected an integer in [1, 1000]"), std::string::npos) << bad << " -> " << msg;
+    EXPECT_NE(msg.find("it must be a whole number in [1, 1000] (steps per thing)"), std::string::npos) << bad << " -> " << msg;
   }
-  EXPECT_NE(errorOf({{"script", "s"}, {"nu", "0"}}).find("expected a finite number > 0"), std::string::npos);
+  EXPECT_NE(errorOf({{"script", "s"}, {"nu", "0"}}).find("nu = 0 is not allowed: it must be a finite number > 0 (viscosity, m^2/s)"), std::string::npos);
 }
 
 TEST(Settings, KeywordsUnknownTwiceOrMissingAreNamed) {
@@ -68,7 +67,7 @@ TEST(Settings, KeywordsUnknownTwiceOrMissingAreNamed) {
   EXPECT_NE(errorOf({{"script", "s"}, {"model", "C"}}).find("where: model: unknown value 'C'; allowed: A (first), "
                                                             "B (second)"),
             std::string::npos);
-  EXPECT_NE(errorOf({{"script", "s"}, {"flag", "maybe"}}).find("flag 'maybe': expected yes or no"),
+  EXPECT_NE(errorOf({{"script", "s"}, {"flag", "maybe"}}).find("flag = 'maybe' is not allowed: it must be yes or no"),
             std::string::npos);
 }
 
@@ -79,11 +78,14 @@ TEST(Settings, EveryTableDeclaresEachKeywordOnceWithADoc) {
     for (const Setting& s : t->settings()) {
       EXPECT_TRUE(seen.insert(s.name).second) << name << ": " << s.name << " declared twice";
       EXPECT_FALSE(s.doc.empty()) << name << ": " << s.name;
+      // The doc goes into messages on any terminal: plain ASCII
+      for (char c : s.doc + s.unit) EXPECT_LT(static_cast<unsigned char>(c), 128u) << name << ": " << s.name;
       if (!s.defaultValue.empty() && s.kind != SettingKind::Dictionary) {
         // A default must itself be a valid value.
         std::vector<std::pair<std::string, std::string>> given = {{s.name, s.defaultValue}};
         for (const Setting& r : t->settings())
-          if (r.required && r.name != s.name) given.push_back({r.name, "x"});
+          if (r.required && r.name != s.name)
+            given.push_back({r.name, r.kind == SettingKind::Real || r.kind == SettingKind::Integer ? "1" : "x"});
         EXPECT_NO_THROW(t->parse(given, name)) << name << ": default of " << s.name;
       }
     }

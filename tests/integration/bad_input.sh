@@ -44,26 +44,26 @@ expect_error unknown_fix_keyword \
   "fix cfd all couple/soil" "unknown keyword 'dragg'" "allowed keywords: every N"
 expect_error malformed_every \
   "sed -i 's/couple\/soil every \${every}/couple\/soil every ten/' $script" \
-  "every 'ten'" "expected an integer in [1, 1000000]"
+  "every = 'ten' is not allowed" "a whole number in [1, 1000000]"
 fix_edit() { echo "sed -i 's/couple\/soil every \${every}/couple\/soil every \${every} $1/' $script"; }
 expect_error fix_slip_tol_nan "$(fix_edit 'slip_tol nan')" \
-  "slip_tol 'nan': expected a finite number in [0, 0.1)"
+  "slip_tol = nan is not allowed: it must be a finite number in [0, 0.1)"
 expect_error fix_slip_tol_inf "$(fix_edit 'slip_tol inf')" \
-  "slip_tol 'inf': expected a finite number in [0, 0.1)"
+  "slip_tol = inf is not allowed: it must be a finite number in [0, 0.1)"
 expect_error fix_slip_tol_negative "$(fix_edit 'slip_tol -1e-3')" \
-  "slip_tol '-1e-3': expected a finite number in [0, 0.1)"
+  "slip_tol = -0.001 is not allowed: it must be a finite number in [0, 0.1)"
 expect_error fix_every_zero \
   "sed -i 's/couple\/soil every \${every}/couple\/soil every 0/' $script" \
-  "every '0': expected an integer in [1, 1000000]"
-expect_error fix_every_real \
-  "sed -i 's/couple\/soil every \${every}/couple\/soil every 1e2/' $script" \
-  "every '1e2': expected an integer in [1, 1000000]"
+  "every = 0 is not allowed: it must be a whole number in [1, 1000000]"
+expect_error fix_every_fraction \
+  "sed -i 's/couple\/soil every \${every}/couple\/soil every 2.5/' $script" \
+  "every = 2.5 is not allowed: it must be a whole number in [1, 1000000]"
 expect_error fix_keyword_twice "$(fix_edit 'every 50')" \
   "keyword 'every' is given twice; give it once"
 expect_error fix_keyword_without_value "sed -i 's/implicit \${implicit}$/implicit \${implicit} slip_tol/' $script" \
   "keyword 'slip_tol' needs a value" "allowed keywords: every N"
 expect_error fix_bad_switch "$(fix_edit 'continuity 1')" \
-  "continuity '1': expected yes or no"
+  "continuity = '1' is not allowed: it must be yes or no"
 expect_error dem_units_not_si "sed -i 's/^units .*/units lj/' $script" \
   "the script's units are 'lj', the coupling works in SI" "units si"
 expect_error dem_two_gravity_fixes "sed -i 's/^fix gravi .*/&\nfix gravi2 all gravity 9.81 vector 0.0 0.0 -1.0/' $script" \
@@ -76,7 +76,7 @@ expect_error unknown_drag \
   "sed -i 's/drag difelice/drag ergun/' $script" "drag: unknown value 'ergun'" "difelice (" "stokes ("
 expect_error unknown_dictionary_keyword \
   "sed -i 's/^voidFraction /voidfraction /' constant/couplingProperties" \
-  "couplingProperties: unknown keyword 'voidfraction'" "allowed: demScript, voidFraction"
+  "couplingProperties: unknown keyword 'voidfraction'" "allowed keywords: demScript NAME, voidFraction"
 expect_error bad_void_fraction \
   "sed -i 's/^voidFraction  centre/voidFraction  gauss/' constant/couplingProperties" \
   "voidFraction: unknown value 'gauss'" "centre (" "divided ("
@@ -90,7 +90,7 @@ expect_error inconsistent_time_steps \
   "system/controlDict: deltaT = 0.002 s does not match" "100 DEM steps x 1e-05 s = 0.001 s" "every"
 expect_error adaptive_unknown_keyword \
   "printf 'adaptiveCoupling { minSteps 10; maxSteps 1000; courant 0.5; }\n' >> constant/couplingProperties" \
-  "couplingProperties: adaptiveCoupling: unknown keyword 'courant'" "allowed: minSteps, maxSteps, particleCourant"
+  "couplingProperties: adaptiveCoupling: unknown keyword 'courant'" "allowed keywords: minSteps N (default 10), maxSteps N (default 1000), particleCourant X"
 expect_error adaptive_bounds \
   "printf 'adaptiveCoupling { minSteps 100; maxSteps 10; }\n' >> constant/couplingProperties" \
   "adaptiveCoupling: maxSteps must be an integer >= minSteps (100)"

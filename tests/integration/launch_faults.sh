@@ -86,7 +86,7 @@ expect_error rho_negative "$(set_tp rho -1000)" "transportProperties: rho = -100
 expect_error rho_nan "$(set_tp rho nan)" "transportProperties: rho = nan is not allowed" "$positive"
 expect_error rho_not_a_number "$(set_tp rho water)" "transportProperties: rho = 'water' is not a number"
 expect_error nu_twice "echo 'nu 2e-6;' >> $tp" "transportProperties: keyword 'nu' is given twice" "line 5" "Keep one"
-expect_error nu_missing "sed -i '/^nu /d' $tp" "transportProperties: keyword nu is missing"
+expect_error nu_missing "sed -i '/^nu /d' $tp" "transportProperties: keyword 'nu' is missing"
 
 # --- constant/couplingProperties and adaptiveCoupling
 expect_error min_porosity_zero "sed -i 's/^minPorosity .*/minPorosity 0;/' $cp" \
@@ -133,7 +133,7 @@ expect_error purge_write_negative "$(set_cd purgeWrite -1)" \
   "system/controlDict: purgeWrite = -1 is not allowed" "whole number >= 0"
 
 # --- launch: several ranks without -parallel (each would solve the whole fluid)
-LAUNCH="mpirun --oversubscribe -np 2" expect_error two_ranks_without_parallel "true" \
+LAUNCH="mpirun --oversubscribe --allow-run-as-root --mca btl self,tcp --mca btl_tcp_if_include lo --mca oob_tcp_if_include lo -np 2" expect_error two_ranks_without_parallel "true" \
   "soilFoam runs on 2 MPI ranks without -parallel" "decomposePar" "mpirun -np 2 soilFoam -parallel"
 
 # --- scripts that cannot be coupled
@@ -157,18 +157,44 @@ expect_error liggghts_error_in_quiet_run "sed -i 's#^variable vz equal vz\[1\]#v
 expect_error results_folder_unwritable "rm -rf ../results_ro && mkdir ../results_ro && touch ../results_ro/blocked && sed -i 's#^variable results    index ../results#variable results index ../results_ro/blocked#' $script" \
   "LIGGGHTS stopped while reading ../DEM/in.settling" "ERROR" "Cannot open fix print file ../results_ro/blocked/trajectory.csv"
 
-# --- `$` in the case path: LIGGGHTS substitutes variables in the restart's path. Either the
-# path is handed over safely (exit 0) or LIGGGHTS' own message names the command
+# --- Odd case paths. `$` (LIGGGHTS substitutes variables even in quotes) is refused before
+# anything runs; `#` is quoted and non-ASCII letters pass, and the DEM state lands inside the
+# case. White space, which OpenFOAM's file names cannot hold, is refused before OpenFOAM starts.
 name='dollar_$HOME_in_path'
 prepare "$name" "$(set_cd endTime 0.1)"
 run_logged "$name" "$SOILFOAM"
-if [ $rc -eq 0 ]; then echo "ok   dollar_in_path: the run went through"; passed=$((passed + 1))
-elif ! grep -qF 'LIGGGHTS stopped while running the coupled sub-cycles (command: write_restart' "$out/$name/CFD/log.stderr" \
-  || ! grep -qF 'Substitution for illegal variable' "$out/$name/CFD/log.stderr"; then
-  fail dollar_in_path "LIGGGHTS' message about the path is not on stderr"; head -c 600 "$out/$name/CFD/log.stderr"
+if [ $rc -eq 0 ]; then fail dollar_in_path "exit 0"
+elif ! grep -qF "holds '\$', which LIGGGHTS would read" "$out/$name/CFD/log.soilFoam" \
+  || ! grep -qF 'move the case to a path without' "$out/$name/CFD/log.soilFoam"; then
+  fail dollar_in_path "no message naming the '\$'"; grep -m3 -E 'ERROR|FATAL' -A3 "$out/$name/CFD/log.soilFoam"
+elif [ -e "$out/$name/CFD/demRestart" ] && [ -n "$(ls -A "$out/$name/CFD/demRestart")" ]; then
+  fail dollar_in_path "a DEM state was written"
 elif assert_clean "$name" "$out/$name/CFD/log.soilFoam"; then
-  echo "ok   dollar_in_path: $(grep -m1 'LIGGGHTS stopped' "$out/$name/CFD/log.stderr" | cut -c1-120)"; passed=$((passed + 1))
+  echo "ok   dollar_in_path: $(grep -m1 -o "the case's folder.*holds '.'" "$out/$name/CFD/log.soilFoam" | cut -c1-120)"; passed=$((passed + 1))
 fi
+for name in 'hash#in_path' 'non-ASCII_été_path'; do
+  prepare "$name" "$(set_cd endTime 0.1)"
+  run_logged "$name" "$SOILFOAM"
+  if [ $rc -ne 0 ]; then fail "$name" "exit $rc"; grep -m3 -E 'ERROR|FATAL' -A3 "$out/$name/CFD/log.soilFoam"
+  elif [ ! -s "$out/$name/CFD/demRestart/0.1.restart" ] || [ ! -s "$out/$name/CFD/demRestart/0.1.manifest" ]; then
+    fail "$name" "no DEM restart point inside the case"
+  else echo "ok   $name: the DEM state is in the case ($(ls "$out/$name/CFD/demRestart" | tr '\n' ' '))"; passed=$((passed + 1)); fi
+done
+
+# expect_refusal NAME PATTERN COMMAND...: COMMAND, run in NAME's case, fails with PATTERN on stderr
+expect_refusal() {
+  local name=$1 pattern=$2; shift 2
+  run_logged "$name" "$@"
+  if [ $rc -eq 0 ]; then fail "$name" "exit 0"
+  elif ! grep -qF -- "$pattern" "$out/$name/CFD/log.stderr"; then fail "$name" "stderr lacks '$pattern'"
+  elif assert_clean "$name" "$out/$name/CFD/log.soilFoam"; then
+    echo "ok   $name: $(grep -m1 -F -- "$pattern" "$out/$name/CFD/log.stderr" | cut -c1-120)"; passed=$((passed + 1))
+  fi
+}
+prepare 'white space in path' "true"
+expect_refusal 'white space in path' "holds white space, which OpenFOAM's file names cannot" "$SOILFOAM"
+prepare parallel_on_one_rank "true"
+expect_refusal parallel_on_one_rank "soilFoam -parallel runs on one rank here" "$SOILFOAM" -parallel
 
 # --- a grain lost mid-run (pushed out of the box, LIGGGHTS told to ignore lost atoms): the
 # run stops with its id and last position, and the trajectory written until then stays
@@ -196,6 +222,29 @@ elif ! grep -qF "Warning: 1 of 1 grains lie outside the CFD mesh at the start (f
 elif assert_clean $name "$out/$name/CFD/log.soilFoam"; then
   echo "ok   $name: exit 0 with the warning"; passed=$((passed + 1))
 fi
+
+# --- The order of the script's fixes must not change the result: gravity defined after the
+# coupling fix (it is then initialised after it), or with a variable magnitude, gives the same
+# trajectory as the shipped script to round-off (it once lost the buoyancy until the first write).
+order_run() {
+  prepare "$1" "$(set_cd endTime 0.25) && $(set_cd writeInterval 0.25) && $2"
+  run_logged "$1" "$SOILFOAM"
+  [ $rc -eq 0 ] || fail "$1" "exit $rc"
+}
+order_run order_reference "true"
+order_run order_gravity_after_fix "sed -i '/^fix gravi /d; s/^fix cfd .*/&\nfix gravi all gravity 9.81 vector 0.0 0.0 -1.0/' $script"
+order_run order_gravity_variable "sed -i 's/^fix gravi .*/variable gmag equal 9.81\nfix gravi all gravity v_gmag vector 0.0 0.0 -1.0/' $script"
+for name in order_gravity_after_fix order_gravity_variable; do
+  if dv=$("$PYTHON" - "$out/order_reference/results/trajectory.csv" "$out/$name/results/trajectory.csv" <<'PY'
+import csv, sys
+a, b = (list(csv.DictReader(open(f))) for f in sys.argv[1:])
+assert len(a) == len(b) and len(a) > 1000, (len(a), len(b))
+print(max(abs(float(x["vz"]) - float(y["vz"])) for x, y in zip(a, b)))
+PY
+  ) && "$PYTHON" -c 'import sys; sys.exit(0 if float(sys.argv[1]) <= 1e-12 else 1)' "$dv"; then
+    echo "ok   $name: the same trajectory as the shipped order (max |dvz| = $dv m/s)"; passed=$((passed + 1))
+  else fail "$name" "trajectory differs from the shipped order (max |dvz| = $dv m/s)"; fi
+done
 
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]

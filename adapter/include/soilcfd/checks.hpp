@@ -19,6 +19,7 @@ struct Range {
   static Range atLeast(double lo) { return {lo, 0.0, End::Closed, End::None}; }  // >= lo
   static Range open(double lo, double hi) { return {lo, hi, End::Open, End::Open}; }
   static Range closedOpen(double lo, double hi) { return {lo, hi, End::Closed, End::Open}; }
+  static Range closed(double lo, double hi) { return {lo, hi, End::Closed, End::Closed}; }
 
   bool contains(double x) const;
   // "> 0", ">= 1", "in (0, 1)", "in [0, 0.1)", or "" for any()

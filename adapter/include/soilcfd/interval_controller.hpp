@@ -21,20 +21,28 @@
 #include <string>
 
 #include "soilcfd/coupling_rates.hpp"
+#include "soilcfd/settings.hpp"
 
 namespace soilcfd {
 
+// The keywords of adaptiveCoupling: their meanings, ranges and defaults are declared once
+// (adaptiveCouplingSettings(), settings_case.cpp); a default-constructed one has the defaults.
 struct AdaptiveSettings {
-  int minSteps = 10;
-  int maxSteps = 1000;
-  double particleCourant = 0.5;   // cells a particle may cross per coupling step
-  double fluidCourant = 0.5;
-  double forceChange = 0.1;       // change of a particle's mean fluid force, buoyant weights
-  double porosityChange = 0.005;  // change of a cell's porosity per coupling step
-  double pressureChange = 0.02;   // relative change of the pressure field per coupling step
-  double maxTauRatio = 100.0;     // interval / tau_eff
-  double growth = 1.5;            // largest factor from one interval to the next
-  // Throws ConfigError naming `where` and the keyword if a value is out of range.
+  int minSteps;
+  int maxSteps;
+  double particleCourant;  // cells a particle may cross per coupling step
+  double fluidCourant;
+  double forceChange;      // change of a particle's mean fluid force, buoyant weights
+  double porosityChange;   // change of a cell's porosity per coupling step
+  double pressureChange;   // relative change of the pressure field per coupling step
+  double maxTauRatio;      // interval / tau_eff
+  double growth;           // largest factor from one interval to the next
+
+  AdaptiveSettings();
+  // From the values read (and range-checked) by adaptiveCouplingSettings().parse.
+  explicit AdaptiveSettings(const Settings& values);
+  // What the table cannot say about one keyword alone: throws ConfigError naming `where`
+  // and the keyword (maxSteps below minSteps; a value set in code out of its range).
   void validate(const std::string& where) const;
 };
 

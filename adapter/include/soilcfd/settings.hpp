@@ -5,15 +5,16 @@
 // (SettingTable::markdown; tests/adapter/SettingsTest.cpp fails when README and declaration
 // differ). A table is registered by name, so the documentation tool finds every table.
 #include <functional>
-#include <limits>
 #include <map>
 #include <string>
 #include <utility>
 #include <vector>
 
+#include "soilcfd/checks.hpp"
+
 namespace soilcfd {
 
-enum class SettingKind { Integer, Real, Switch, Choice, Text, Dictionary };
+enum class SettingKind { Integer, Real, Switch, Choice, Text, Dictionary, List };
 
 // Allowed values of a choice with a few words each; a function, so that a registry's names
 // are read when asked (every model registered by then).
@@ -25,18 +26,15 @@ struct Setting {
   std::string defaultValue;  // as the user would write it; empty: required (or none)
   std::string unit;          // SI unit, empty when dimensionless
   std::string doc;           // one line
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool loOpen = false, hiOpen = false;  // (lo, ... or ..., hi)
-  ChoiceList values;                    // Choice: allowed values with a few words each
+  Range range;               // Integer, Real (checks.hpp: NaN and infinity never allowed)
+  ChoiceList values;         // Choice: allowed values with a few words each
   std::vector<std::string> switchWords = {"yes", "no"};  // Switch: as documented
   bool required = false;
 };
 
 // Declaration helpers, so that a table reads as a list.
-Setting integerSetting(std::string name, std::string def, double lo, double hi, std::string unit, std::string doc);
-Setting realSetting(std::string name, std::string def, double lo, double hi, bool loOpen, bool hiOpen,
-                    std::string unit, std::string doc);
+Setting integerSetting(std::string name, std::string def, Range range, std::string unit, std::string doc);
+Setting realSetting(std::string name, std::string def, Range range, std::string unit, std::string doc);
 Setting switchSetting(std::string name, std::string def, std::string doc,
                       std::vector<std::string> words = {"yes", "no"});
 Setting choiceSetting(std::string name, std::string def, std::vector<std::pair<std::string, std::string>> values,
@@ -44,6 +42,8 @@ Setting choiceSetting(std::string name, std::string def, std::vector<std::pair<s
 Setting choiceSetting(std::string name, std::string def, ChoiceList values, std::string doc);
 Setting textSetting(std::string name, std::string def, std::string doc, bool required = false);
 Setting dictionarySetting(std::string name, std::string doc);
+Setting required(Setting s);  // the keyword must be given
+Setting listSetting(std::string name, std::string unit, std::string doc);  // ( x y ... ), checked by its reader
 
 // The values of one table as read: every declared setting has one (given or default).
 class Settings {
@@ -72,13 +72,14 @@ class SettingTable {
 
   // Reads keyword/value pairs in the order given. Throws ConfigError, its message starting
   // with `where` (the file or command), for an unknown keyword, one given twice, a value that
-  // is not of the setting's kind (NaN and infinity are never numbers here) or out of its
-  // range, and a required one missing. Dictionary settings are checked by name only.
+  // is not of the setting's kind or out of its range (checks.hpp's message: NaN and infinity
+  // are never allowed), and a required one missing. Dictionary and List settings are checked
+  // by name only.
   Settings parse(const std::vector<std::pair<std::string, std::string>>& given, const std::string& where) const;
 
-  // "allowed keywords: every (integer in [1, 1000000], default 100), ..."
+  // "allowed keywords: every N (default 100), model A|B (default B), ..."
   std::string allowedList() const;
-  // What a value of this setting must be: "an integer in [1, 1000000]", "yes or no", ...
+  // What a value of this setting must be: "a whole number in [1, 1000000]", "yes or no", ...
   static std::string expected(const Setting& s);
   // The README's table of this table's keywords.
   std::string markdown() const;
@@ -101,5 +102,8 @@ std::string updateSettingsBlocks(const std::string& text);
 
 // The tables themselves (adapter/src/settings_*.cpp).
 const SettingTable& fixCoupleSoilSettings();
+const SettingTable& couplingPropertiesSettings();
+const SettingTable& adaptiveCouplingSettings();
+const SettingTable& transportPropertiesSettings();
 
 }  // namespace soilcfd
