@@ -31,7 +31,7 @@ using soilcfd::FluidRecord;
 
 FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
-  every_(100), warned_explicit(false),
+  every_(100), warned_explicit(false), warned_law(false),
   fluid(NULL), record(NULL), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false)
 {
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
@@ -57,8 +57,9 @@ FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
     opt.implicit = set.flag("implicit");
     opt.continuity = set.flag("continuity");
     opt.slipTol = set.real("slip_tol");
+    drag_name = set.text("drag");
     drag_.reset(new soilcfd::GrainDrag(
-        soilcfd::DragRegistry::instance().create(set.text("drag"), command_ + ": drag"), opt));
+        soilcfd::DragRegistry::instance().create(drag_name, command_ + ": drag"), opt));
   } catch (const soilcfd::ConfigError &e) { fail(e.what()); }
 
   if (!atom->radius_flag || !atom->rmass_flag)
@@ -217,6 +218,25 @@ void FixCoupleSoil::warn_explicit(int i)
   error->warning(HERE, (command_ + ": " + buf).c_str());
 }
 
+// A law used beyond the Reynolds numbers it holds for: said once, on the rank where it
+// happens first.
+void FixCoupleSoil::warn_beyond_law(int i)
+{
+  warned_law = true;
+  const double *r = record[i];
+  const double n = fluid[i][FluidRecord::Porosity];
+  const double d = 2.0 * atom->radius[i];
+  const double re = n * drag_->fluidDensity() * d * r[DragRecord::CacheSlip] / drag_->fluidViscosity();
+  char buf[512];
+  snprintf(buf, sizeof buf,
+           "drag %s is used at Re_p = %.3g (particle %ld at step %ld), beyond the Re_p < %g it holds for: "
+           "the drag there is too small. Use drag difelice, which holds at any Re_p",
+           drag_name.c_str(), re, static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep),
+           drag_->law().maxReynolds());
+  fprintf(stderr, "WARNING: %s: %s\n", command_.c_str(), buf);
+  error->warning(HERE, (command_ + ": " + buf).c_str());
+}
+
 void FixCoupleSoil::left_box(int i, int axis)
 {
   const double *lo = domain->boxlo, *hi = domain->boxhi;
@@ -264,6 +284,7 @@ void FixCoupleSoil::apply(bool accumulate)
     if (flags) {
       ++evaluated;
       if ((flags & soilcfd::GrainDrag::ExplicitUnstable) && !warned_explicit) warn_explicit(i);
+      if ((flags & soilcfd::GrainDrag::BeyondLaw) && !warned_law) warn_beyond_law(i);
     }
   }
   evaluations += evaluated;

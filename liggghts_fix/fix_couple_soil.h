@@ -73,11 +73,14 @@ class FixCoupleSoil : public Fix {
   void left_box(int i, int axis);
   bool integrated(int groupbit) const;
   void warn_explicit(int i);
+  void warn_beyond_law(int i);
   [[noreturn]] void fail(const std::string &msg);
 
   int every_;                         // DEM steps per CFD step
   std::unique_ptr<soilcfd::GrainDrag> drag_;  // the per-grain physics (adapter, grain_drag.hpp)
   bool warned_explicit;               // warn_explicit() said it already
+  bool warned_law;                    // warn_beyond_law() said it already
+  std::string drag_name;              // the keyword's value, for messages
   class FixGravity *gravity_fix;      // the script's fix gravity (init), NULL if none
   std::string command_;
 

@@ -170,6 +170,12 @@ class LiggghtsSession final : public soilcfd::DemEngine {
   }
   void setFluidProperties(double rho, double mu) override { fix_->set_fluid_properties(rho, mu); }
   long long globalCount() const override { return static_cast<long long>(lmp_->atom->natoms); }
+  void box(double lo[3], double hi[3]) const override {
+    for (int k = 0; k < 3; k++) {
+      lo[k] = lmp_->domain->boxlo[k];
+      hi[k] = lmp_->domain->boxhi[k];
+    }
+  }
   double time() const override { return lmp_->update->get_cur_time(); }
   long long step() const override { return static_cast<long long>(lmp_->update->ntimestep); }
 

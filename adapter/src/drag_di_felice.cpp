@@ -6,6 +6,7 @@
 // R. Di Felice, Int. J. Multiphase Flow 20(1):153-159, 1994.
 #include <cmath>
 
+#include "soilcfd/buoyancy.hpp"
 #include "soilcfd/drag.hpp"
 
 namespace soilcfd {
@@ -32,7 +33,7 @@ class DiFelice final : public DragLaw {
     const double s = 0.63 * std::sqrt(in.slip) +
                      4.8 * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
     const double cdTimesSlip = s * s;
-    return 0.125 * 3.14159265358979323846 * in.rhoFluid * in.diameter * in.diameter *
+    return 0.125 * kPi * in.rhoFluid * in.diameter * in.diameter *
            cdTimesSlip * std::pow(in.porosity, 1.0 - diFeliceChi(Re));
   }
 

@@ -3,6 +3,7 @@
 // Useful as a reference law in tests and for creeping flow (Re_p << 1).
 #include <cmath>
 
+#include "soilcfd/buoyancy.hpp"
 #include "soilcfd/drag.hpp"
 
 namespace soilcfd {
@@ -11,9 +12,11 @@ namespace {
 class Stokes final : public DragLaw {
  public:
   double beta(const DragInput& in) const override {
-    return 3.0 * 3.14159265358979323846 * in.mu * in.diameter * std::pow(in.porosity, 1.0 - 3.7);
+    return 3.0 * kPi * in.mu * in.diameter * std::pow(in.porosity, 1.0 - 3.7);
   }
   double slope(const DragInput&) const override { return 0.0; }  // beta does not depend on the slip
+  // Stokes' drag is about 15 % below the measured one at Re_p = 1 and falls further behind
+  double maxReynolds() const override { return 1.0; }
 };
 
 const Registrar<DragLaw, Stokes> registerStokes(

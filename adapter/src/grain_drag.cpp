@@ -59,6 +59,7 @@ unsigned GrainDrag::evaluate(const double* s, double* r, const Grain& grain, dou
   const double b = beta(grain, n, slip);
   const double k = 0.5 * b * r[DragRecord::Gain] * dt / grain.mass;
   unsigned flags = Evaluated;
+  if (particleReynolds({grain.diameter, rho_, mu_, n, slip}) > law_->maxReynolds()) flags |= BeyondLaw;
   double lag = 0.0;
   if (options_.implicit) lag = k / (1.0 + k);
   else if (k > 1.0) flags |= ExplicitUnstable;  // dt beyond 2 m/beta: explicit drag grows

@@ -1,7 +1,9 @@
 // Before OpenFOAM reads its arguments: two launches it would end with a stack trace or an
 // obscure message.
 //   - `-parallel` on one rank (no mpirun): OpenFOAM aborts in its MPI start-up;
-//   - a case whose path holds white space: OpenFOAM's file names cannot.
+//   - a case whose path holds white space: OpenFOAM's file names cannot;
+//   - `-case` naming another folder than the one soilFoam starts in: LIGGGHTS reads the
+//     script's paths (and couplingProperties' demScript) from where it runs.
 {
     bool parallel = false;
     std::string casePath;
@@ -24,10 +26,29 @@
         );
         return 1;
     }
-    if (casePath.empty())
+    char cwd[4096];
+    const std::string here(getcwd(cwd, sizeof cwd) ? cwd : "");
+    if (!casePath.empty())
     {
-        char cwd[4096];
-        if (getcwd(cwd, sizeof cwd)) casePath = cwd;
+        char* real = realpath(casePath.c_str(), nullptr);
+        const bool elsewhere = real && here != real;
+        std::free(real);
+        if (elsewhere)
+        {
+            std::fprintf
+            (
+                stderr,
+                "ERROR: soilFoam -case %s: start soilFoam inside the case folder instead"
+                " (cd %s && soilFoam): the LIGGGHTS script and the paths it names are"
+                " relative to the folder soilFoam starts in\n",
+                casePath.c_str(), casePath.c_str()
+            );
+            return 1;
+        }
+    }
+    else
+    {
+        casePath = here;
     }
     if (casePath.find_first_of(" \t\n") != std::string::npos)
     {

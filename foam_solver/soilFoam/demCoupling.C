@@ -183,14 +183,16 @@ void Foam::demCoupling::evolve
     demStepsRun_ += lastSteps_;
     mapToCells(n, &F, &K);
     ++steps_;
-    if (clampedCells_ > 0)
+    // Said the first time, then only when the number of such cells doubles
+    const label clamped = returnReduce(clampedCells_, sumOp<label>());
+    if (clamped > 2*clampedReported_ || (clamped > 0 && clampedReported_ == 0))
     {
-        WarningInFunction
-            << returnReduce(clampedCells_, sumOp<label>())
-            << " cells were fuller than minPorosity " << minPorosity_
+        clampedReported_ = clamped;
+        Warning
+            << clamped << " cells were fuller than minPorosity " << minPorosity_
             << " at t = " << mesh_.time().timeName()
             << "; n was set to the floor there. Larger cells or voidFraction divided"
-            << " avoid it." << endl;
+            << " avoid it (said again only if their number doubles)." << endl;
     }
 }
 

@@ -81,6 +81,9 @@ class demCoupling
         //- The grains outside the mesh were reported (at the first sampleFluid)
         bool checkedCover_ = false;
 
+        //- Cells clamped to minPorosity when last said (evolve)
+        label clampedReported_ = 0;
+
         scalar minPorosity_;
         bool ddtPorosity_;
 
@@ -121,6 +124,13 @@ class demCoupling
         //  no unknown keyword, none twice, every value of its kind and range
         //  (fatal if wrong)
         void checkSettings();
+
+        //- A resumed run's script must read the restart file: refused before
+        //  LIGGGHTS runs it (it would overwrite its output files) otherwise
+        void requireResumingScript(const std::string& script) const;
+
+        //- A mesh 100 times larger or smaller than the DEM box: warned
+        void reportScaleMismatch() const;
 
         //- Grains that no cell holds at the start: a warning with their count, the
         //  first one and the mesh's bounds (grains in air above the water are normal)

@@ -94,6 +94,7 @@ void Foam::demCoupling::reportGrainsOutside
     beside.reduce();
     const label total = label(dem_->globalCount());
     const boundBox& bb = mesh_.bounds();
+    reportScaleMismatch();
     if (beside.count > 0)
     {
         couplingFatal
@@ -108,6 +109,30 @@ void Foam::demCoupling::reportGrainsOutside
             << ", above it: they feel no fluid until they fall into it, which is right"
                " for grains in air above the water. If they should be in the fluid,"
                " make the mesh cover the DEM region or move the grains" << nl << endl;
+    }
+}
+
+
+// A mesh in millimetres beside a DEM in metres (blockMeshDict's scale forgotten) still
+// holds the grains, so nothing else would notice: an extent a hundred times the DEM box's,
+// or a hundredth of it, is said.
+void Foam::demCoupling::reportScaleMismatch() const
+{
+    double lo[3], hi[3];
+    dem_->box(lo, hi);
+    const boundBox& bb = mesh_.bounds();
+    for (direction k = 0; k < 3; ++k)
+    {
+        const double dem = hi[k] - lo[k];
+        const double cfd = bb.max()[k] - bb.min()[k];
+        if (dem > 0 && cfd > 0 && (cfd > 100*dem || cfd < 0.01*dem))
+        {
+            Info<< nl << "Warning: along " << "xyz"[k] << " the CFD mesh spans " << cfd
+                << " m and the DEM box " << dem << " m (" << cfd/dem << " times): are both"
+                   " in metres? (blockMeshDict: scale or convertToMeters; the script: units"
+                   " si)" << nl << endl;
+            return;
+        }
     }
 }
 

@@ -134,7 +134,7 @@ void Foam::demCoupling::control
     }
     for (const std::string& w : guards_->check(r, lastSteps_, runTime.value()))
     {
-        WarningInFunction << w.c_str() << endl;
+        Warning<< w.c_str() << endl;
     }
     if (controller_)
     {

@@ -13,6 +13,10 @@
 
 #include "IFstream.H"
 
+#include <fstream>
+#include <sstream>
+#include <vector>
+
 // * * * * * * * * * * * * * Private Member Functions  * * * * * * * * * * * //
 
 void Foam::demCoupling::checkSettings()
@@ -49,6 +53,39 @@ void Foam::demCoupling::checkSettings()
 }
 
 
+// A script that does not read the restart file would create its grains anew and, before
+// soilFoam could see that after it ran, truncate the files it writes (a trajectory of the
+// run being resumed): it must name `restart_file`, itself or in a file it includes.
+void Foam::demCoupling::requireResumingScript(const std::string& script) const
+{
+    std::vector<std::string> files{script};
+    for (std::size_t k = 0; k < files.size() && k < 20; ++k)
+    {
+        std::ifstream in(files[k]);
+        std::string line;
+        while (std::getline(in, line))
+        {
+            if (line.find("restart_file") != std::string::npos) return;
+            std::istringstream words(line);
+            std::string command, name;
+            if (words >> command >> name && command == "include")
+            {
+                // relative to where LIGGGHTS runs (the CFD case), as LIGGGHTS reads it
+                files.push_back(name);
+            }
+        }
+    }
+    throw soilcfd::ConfigError
+    (
+        script + ": this run resumes at t = " + mesh_.time().timeName() + " from "
+      + "demRestart/" + mesh_.time().timeName() + ".restart, but the script (and what it includes) never names"
+        " ${restart_file}: it would create its grains anew and overwrite its output files."
+        " Read the DEM state when soilFoam sets restarted == 1, e.g. `if \"${restarted} =="
+        " 1\" then \"read_restart ${restart_file}\"` (README, Restart)"
+    );
+}
+
+
 soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
 (
     const fileName& restart,
@@ -56,7 +93,9 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
 ) const
 {
     soilcfd::LiggghtsOptions options;
-    options.script = fileName(settings_.text("demScript")).expand();
+    // A Foam::string, not a fileName: a file name with a space would be cut
+    Foam::string script(settings_.text("demScript"));
+    options.script = script.expand();
     options.logFile = settings_.text("demLog");
     options.quietRuns = settings_.flag("quietDem");
     options.allowPreRun = settings_.flag("demPreRun");
@@ -79,6 +118,10 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
             }
             options.variables.push_back({e.keyword(), os.str()});
         }
+    }
+    if (resumed)
+    {
+        requireResumingScript(options.script);
     }
     options.variables.push_back({"restarted", resumed ? "1" : "0"});
     options.variables.push_back({"restart_file", resumed ? restart : "none"});

@@ -101,8 +101,11 @@ expect_error restart_without_dem_state \
   "the run starts at t = 0.1" "there is no DEM state for t = 0.1 (no demRestart/0.1.manifest)" \
   "start again from t = 0"
 expect_error restart_script_ignores_it \
-  "cp -r 0 0.1 && mkdir demRestart && echo state > demRestart/0.1.restart && echo 'nextSteps 100;' > demRestart/0.1.coupling && /usr/bin/python3 $root/tests/integration/sign_restart_point.py demRestart 0.1 && sed -i 's/^startFrom .*/startFrom latestTime;/' system/controlDict" \
-  "this run starts at t = 0.1" "but the script did not read it" "restarted == 1"
+  "cp -r 0 0.1 && mkdir demRestart && echo state > demRestart/0.1.restart && echo 'nextSteps 100;' > demRestart/0.1.coupling && /usr/bin/python3 $root/tests/integration/sign_restart_point.py demRestart 0.1 && sed -i 's/^startFrom .*/startFrom latestTime;/' system/controlDict && echo 'rows of the run resumed' > ../results/trajectory.csv" \
+  "this run resumes at t = 0.1" "never names \${restart_file}" "restarted == 1"
+if [ "$(cat "$out/restart_script_ignores_it/results/trajectory.csv" 2>/dev/null)" = "rows of the run resumed" ]; then
+  echo "ok   restart_script_ignores_it: the resumed run's trajectory.csv kept"; passed=$((passed + 1))
+else echo "FAIL restart_script_ignores_it: the resumed run's trajectory.csv was overwritten"; failures=$((failures + 1)); fi
 
 # A particle leaving the DEM domain: the box top is lowered below the release point... no:
 # the particle is thrown sideways out of the box. Rows of trajectory.csv written before the

@@ -223,6 +223,30 @@ elif assert_clean $name "$out/$name/CFD/log.soilFoam"; then
   echo "ok   $name: exit 0 with the warning"; passed=$((passed + 1))
 fi
 
+# expect_warning NAME EDIT PATTERN: the run goes on (exit 0) and its output says PATTERN
+expect_warning() {
+  local name=$1 edit=$2 pattern=$3
+  prepare "$name" "$edit"
+  run_logged "$name" "$SOILFOAM"
+  if [ $rc -ne 0 ]; then fail "$name" "exit $rc"
+  elif ! grep -qF -- "$pattern" "$out/$name/CFD/log.soilFoam"; then fail "$name" "no warning '$pattern'"
+  elif assert_clean "$name" "$out/$name/CFD/log.soilFoam"; then
+    echo "ok   $name: exit 0 with: $(grep -m1 -F -- "$pattern" "$out/$name/CFD/log.soilFoam" | cut -c1-150)"; passed=$((passed + 1))
+  fi
+}
+# A drag law beyond the Reynolds numbers it holds for (the sphere enters water at Re_p ~ 600)
+expect_warning drag_law_beyond_its_range "$(set_cd endTime 0.1) && sed -i 's/drag difelice/drag stokes/' $script" \
+  "drag stokes is used at Re_p = "
+# A mesh in millimetres beside a DEM in metres: the grain is still inside it
+expect_warning mesh_in_millimetres "$(set_cd endTime 0.01) && sed -i 's/^FoamFile.*/&\nscale 1000;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1" \
+  "the CFD mesh spans 42 m and the DEM box 0.042 m (1000 times): are both in metres?"
+# -case naming a case elsewhere: the script's relative paths would be read from here
+prepare case_elsewhere "true"
+if msg=$(cd "$out" && "$SOILFOAM" -case "$out/case_elsewhere/CFD" 2>&1); then fail case_elsewhere "exit 0"
+elif echo "$msg" | grep -qF "start soilFoam inside the case folder instead"; then
+  echo "ok   case_elsewhere: $(echo "$msg" | grep -m1 ERROR | cut -c1-120)"; passed=$((passed + 1))
+else fail case_elsewhere "no message saying where to start soilFoam"; fi
+
 # --- The order of the script's fixes must not change the result: gravity defined after the
 # coupling fix (it is then initialised after it), or with a variable magnitude, gives the same
 # trajectory as the shipped script to round-off (it once lost the buoyancy until the first write).

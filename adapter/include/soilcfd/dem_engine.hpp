@@ -72,6 +72,8 @@ class DemEngine {
   virtual LocalParticles particles() = 0;
   // Number of coupled particles over all ranks.
   virtual long long globalCount() const = 0;
+  // The DEM's simulation box [m]: lower and upper corners.
+  virtual void box(double lo[3], double hi[3]) const = 0;
   // DEM time [s] and step count (a restarted DEM continues its own).
   virtual double time() const = 0;
   virtual long long step() const = 0;

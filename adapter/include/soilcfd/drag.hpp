@@ -32,6 +32,8 @@ class DragLaw {
   // d ln(beta) / d ln(slip) here: how strongly beta follows the slip (the fix's slip_tol
   // window). Measured with one more evaluation unless the law knows it exactly.
   virtual double slope(const DragInput& in) const;
+  // The particle Reynolds number up to which the law holds (the fix warns beyond it).
+  virtual double maxReynolds() const;
 };
 
 using DragRegistry = Registry<DragLaw>;

@@ -46,7 +46,7 @@ struct Grain {
 
 class GrainDrag {
  public:
-  enum Flags : unsigned { Evaluated = 1u, ExplicitUnstable = 2u };
+  enum Flags : unsigned { Evaluated = 1u, ExplicitUnstable = 2u, BeyondLaw = 4u };  // BeyondLaw: Re_p > law's range
 
   GrainDrag(std::unique_ptr<DragLaw> law, const GrainDragOptions& options);
 
@@ -54,6 +54,8 @@ class GrainDrag {
   void setGravity(const double g[3]);
   const GrainDragOptions& options() const { return options_; }
   double gravityMagnitude() const { return gravityMagnitude_; }
+  double fluidDensity() const { return rho_; }
+  double fluidViscosity() const { return mu_; }
   const DragLaw& law() const { return *law_; }
 
   // The fluid state is new: keeps the sub-cycle's mean drag (summed over `stepsSummed`
