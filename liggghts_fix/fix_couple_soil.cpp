@@ -240,13 +240,23 @@ void FixCoupleSoil::warn_beyond_law(int i)
 void FixCoupleSoil::left_box(int i, int axis)
 {
   const double *lo = domain->boxlo, *hi = domain->boxhi;
-  char buf[512];
+  const double *v = atom->v[i];
+  const double speed = sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  const double radii = speed * update->dt / atom->radius[i];  // its travel in the last step
+  char buf[640];
   const char name = "xyz"[axis];
-  snprintf(buf, sizeof buf,
-           "particle %ld left the DEM domain at step %ld: %c = %g m, box %c from %g to %g m. "
-           "Keep it in with a wall (fix wall/gran) or enlarge the region of create_box",
+  const int n = snprintf(buf, sizeof buf,
+           "particle %ld left the DEM domain at step %ld: %c = %g m, box %c from %g to %g m, at %g m/s. ",
            static_cast<long>(atom->tag[i]), static_cast<long>(update->ntimestep), name, atom->x[i][axis],
-           name, lo[axis], hi[axis]);
+           name, lo[axis], hi[axis], speed);
+  if (radii > 0.5)
+    snprintf(buf + n, sizeof buf - n,
+             "It moved %.3g of its radii in one DEM step, which no wall holds: the run blew up (see the "
+             "warnings before this; a smaller timestep or every, larger cells, or adaptiveCoupling)",
+             radii);
+  else
+    snprintf(buf + n, sizeof buf - n,
+             "Keep it in with a wall (fix wall/gran) or enlarge the region of create_box");
   if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
   error->one(HERE, (command_ + ": " + buf).c_str());
 }
