@@ -129,6 +129,16 @@ class demCoupling
         //  LIGGGHTS runs it (it would overwrite its output files) otherwise
         void requireResumingScript(const std::string& script) const;
 
+        //- The script and the files it includes, as text
+        static std::string scriptText(const std::string& script);
+
+        //- A demVariables name the script never uses: warned (a typo?)
+        void warnUnusedVariables
+        (
+            const std::string& script,
+            const soilcfd::LiggghtsOptions& options
+        ) const;
+
         //- A mesh 100 times larger or smaller than the DEM box: warned
         void reportScaleMismatch() const;
 

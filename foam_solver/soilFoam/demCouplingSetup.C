@@ -53,36 +53,70 @@ void Foam::demCoupling::checkSettings()
 }
 
 
-// A script that does not read the restart file would create its grains anew and, before
-// soilFoam could see that after it ran, truncate the files it writes (a trajectory of the
-// run being resumed): it must name `restart_file`, itself or in a file it includes.
-void Foam::demCoupling::requireResumingScript(const std::string& script) const
+// The text of the LIGGGHTS script and of the files it includes (paths as LIGGGHTS reads
+// them: relative to the CFD case, where it runs), for the checks below.
+std::string Foam::demCoupling::scriptText(const std::string& script)
 {
     std::vector<std::string> files{script};
+    std::string text;
     for (std::size_t k = 0; k < files.size() && k < 20; ++k)
     {
         std::ifstream in(files[k]);
         std::string line;
         while (std::getline(in, line))
         {
-            if (line.find("restart_file") != std::string::npos) return;
+            text += line + '\n';
             std::istringstream words(line);
             std::string command, name;
-            if (words >> command >> name && command == "include")
-            {
-                // relative to where LIGGGHTS runs (the CFD case), as LIGGGHTS reads it
-                files.push_back(name);
-            }
+            if (words >> command >> name && command == "include") files.push_back(name);
         }
     }
+    return text;
+}
+
+
+// A script that does not read the restart file would create its grains anew and, before
+// soilFoam could see that after it ran, truncate the files it writes (a trajectory of the
+// run being resumed): it must name `restart_file`.
+void Foam::demCoupling::requireResumingScript(const std::string& script) const
+{
+    if (scriptText(script).find("restart_file") != std::string::npos) return;
     throw soilcfd::ConfigError
     (
         script + ": this run resumes at t = " + mesh_.time().timeName() + " from "
-      + "demRestart/" + mesh_.time().timeName() + ".restart, but the script (and what it includes) never names"
-        " ${restart_file}: it would create its grains anew and overwrite its output files."
-        " Read the DEM state when soilFoam sets restarted == 1, e.g. `if \"${restarted} =="
-        " 1\" then \"read_restart ${restart_file}\"` (README, Restart)"
+      + "demRestart/" + mesh_.time().timeName() + ".restart, but the script (and what it"
+        " includes) never names ${restart_file}: it would create its grains anew and"
+        " overwrite its output files. Read the DEM state when soilFoam sets restarted == 1,"
+        " e.g. `if \"${restarted} == 1\" then \"read_restart ${restart_file}\"` (README,"
+        " Restart)"
     );
+}
+
+
+// A demVariables name the script never uses is most likely a typo, and LIGGGHTS would
+// silently keep the script's own value: said at the start.
+void Foam::demCoupling::warnUnusedVariables
+(
+    const std::string& script,
+    const soilcfd::LiggghtsOptions& options
+) const
+{
+    const std::string text = scriptText(script);
+    for (const auto& v : options.variables)
+    {
+        const std::string& name = v.first;
+        const bool used =
+            text.find("${" + name + "}") != std::string::npos
+         || text.find("v_" + name) != std::string::npos
+         || (name.size() == 1 && text.find("$" + name) != std::string::npos);
+        if (!used)
+        {
+            Info<< nl << "Warning: constant/couplingProperties: demVariables: '"
+                << name.c_str() << "' is not used by " << script.c_str()
+                << " (nor by the files it includes): a typo? LIGGGHTS keeps the script's"
+                   " own value then" << nl << endl;
+        }
+    }
 }
 
 
@@ -123,6 +157,7 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
     {
         requireResumingScript(options.script);
     }
+    warnUnusedVariables(options.script, options);
     options.variables.push_back({"restarted", resumed ? "1" : "0"});
     options.variables.push_back({"restart_file", resumed ? restart : "none"});
     if (resumed)

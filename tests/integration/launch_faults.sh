@@ -240,6 +240,9 @@ expect_warning drag_law_beyond_its_range "$(set_cd endTime 0.1) && sed -i 's/dra
 # A mesh in millimetres beside a DEM in metres: the grain is still inside it
 expect_warning mesh_in_millimetres "$(set_cd endTime 0.01) && sed -i 's/^FoamFile.*/&\nscale 1000;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1" \
   "the CFD mesh spans 42 m and the DEM box 0.042 m (1000 times): are both in metres?"
+# A demVariables name the script never uses (a typo of rho_p): the script's own value stays
+expect_warning dem_variable_unused "$(set_cd endTime 0.01) && sed -i 's/^demVariables .*/demVariables { rhop 5000; }/' constant/couplingProperties" \
+  "demVariables: 'rhop' is not used by ../DEM/in.settling"
 # -case naming a case elsewhere: the script's relative paths would be read from here
 prepare case_elsewhere "true"
 if msg=$(cd "$out" && "$SOILFOAM" -case "$out/case_elsewhere/CFD" 2>&1); then fail case_elsewhere "exit 0"
