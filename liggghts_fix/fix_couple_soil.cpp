@@ -268,6 +268,7 @@ void FixCoupleSoil::left_box(int i, int axis)
 void FixCoupleSoil::apply(bool accumulate)
 {
   double **x = atom->x;
+  double **v = atom->v;
   double **f = atom->f;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
@@ -289,7 +290,7 @@ void FixCoupleSoil::apply(bool accumulate)
     if (!soilcfd::GrainDrag::inFluid(r)) continue;  // its force was zeroed by begin_subcycle
     ++coupled;
     double force[3];
-    const unsigned flags = drag_->step(fluid[i], r, grain(i), dt, accumulate, force);
+    const unsigned flags = drag_->step(fluid[i], r, v[i], dt, accumulate, force, [&] { return grain(i); });
     for (int k = 0; k < 3; k++) f[i][k] += force[k];
     if (flags) {
       ++evaluated;
@@ -353,7 +354,7 @@ int FixCoupleSoil::pack_restart(int i, double *buf)
   // What the next sub-cycle would keep as its last mean drag (begin_subcycle)
   for (int k = 0; k < 3; k++)
     buf[4 + k] = nsteps > 0 ? record[i][DragRecord::Fx + k] / nsteps : record[i][DragRecord::LastFx + k];
-  memcpy(buf + 7, &record[i][DragRecord::DragX], sizeof(double) * 3);
+  for (int k = 0; k < 3; k++) buf[7 + k] = record[i][DragRecord::ForceX + k] - record[i][DragRecord::Bx + k];
   return kRestartSize;
 }
 
@@ -374,7 +375,9 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
   }
   memcpy(&record[nlocal][DragRecord::ForceX], &extra[nlocal][m + 1], sizeof(double) * 3);
   memcpy(&record[nlocal][DragRecord::LastFx], &extra[nlocal][m + 4], sizeof(double) * 3);
-  memcpy(&record[nlocal][DragRecord::DragX], &extra[nlocal][m + 7], sizeof(double) * 3);
+  // The drag is ForceX - Bx (grain_drag.hpp) until the next sub-cycle sets the buoyancy
+  for (int k = 0; k < 3; k++)
+    record[nlocal][DragRecord::Bx + k] = extra[nlocal][m + 1 + k] - extra[nlocal][m + 7 + k];
   have_last = true;
 }
 

@@ -23,7 +23,7 @@ void GrainDrag::begin(const double* s, double* r, const Grain& grain, int stepsS
   r[DragRecord::CacheWindow] = -1.0;  // the porosity is new: evaluate the drag law again
   if (s[FluidRecord::Cell] == 0.0) {  // not in the fluid: no force, no cost in the DEM steps
     r[DragRecord::Gain] = 0.0;
-    for (int k = 0; k < 3; ++k) r[DragRecord::ForceX + k] = r[DragRecord::DragX + k] = 0.0;
+    for (int k = 0; k < 3; ++k) r[DragRecord::ForceX + k] = r[DragRecord::Bx + k] = 0.0;
     return;
   }
   // Continuity correction: the fluid velocity seen over the sub-cycle answers the grain's
@@ -44,6 +44,9 @@ void GrainDrag::begin(const double* s, double* r, const Grain& grain, int stepsS
       fb = -rho_ * volume * gravity_[k];
       if (options_.model == Formulation::A) fb -= volume * s[FluidRecord::GradPx + k];
     }
+    // The last step's drag (ForceX - Bx) is what the implicit step carries on: kept as the
+    // buoyancy changes
+    r[DragRecord::ForceX + k] += fb - r[DragRecord::Bx + k];
     r[DragRecord::Bx + k] = fb;
   }
 }

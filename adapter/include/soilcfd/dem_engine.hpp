@@ -25,11 +25,11 @@ struct FluidRecord {
 // sub-cycle: the fluid velocity less the continuity correction's offset W and its gain,
 // u* - v = W - Gain v (Gain = 0: not in the fluid); the buoyancy force; the slip, beta,
 // implicit lag factor and slip window of the drag law's last evaluation (slip_tol); the
-// last step's drag and fluid force (drag + buoyancy). Beta is the closure's coefficient
+// last step's fluid force (drag + buoyancy: its drag is ForceX - Bx). Beta is the closure's coefficient
 // (the law's times the formulation's factor) whatever the integration. grain_drag.hpp.
 struct DragRecord {
   enum : int { Fx, Fy, Fz, Beta, Wx, Wy, Wz, Gain, Bx, By, Bz, CacheSlip, CacheBeta, CacheLag,
-               CacheWindow, DragX, DragY, DragZ, ForceX, ForceY, ForceZ, LastFx, LastFy, LastFz, size };
+               CacheWindow, ForceX, ForceY, ForceZ, LastFx, LastFy, LastFz, size };
 };
 
 struct LocalParticles {

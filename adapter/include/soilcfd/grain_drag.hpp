@@ -19,7 +19,8 @@
 // its terminal velocity) receives exactly beta (u* - v), whatever dt m / beta is. Scaling
 // beta alone by 1/(1 + k) instead would leave a resting grain with beta (u* - v)/(1 + k).
 // With a stiff contact as well it stays bounded where scaling beta alone diverges (from
-// dt/tau_eff = 20 at omega dt = 0.6; tests/adapter/GrainDragTest.cpp).
+// dt/tau_eff = 20 at omega dt = 0.6), for contact stiffnesses up to omega dt = 0.6 at any
+// dt/tau_eff tried (to 2000) and to 1.3 at 20 (tests/adapter/GrainDragTest.cpp).
 #include <cmath>
 #include <memory>
 
@@ -65,10 +66,13 @@ class GrainDrag {
 
   static bool inFluid(const double* record) { return record[DragRecord::Gain] != 0.0; }
 
-  // One DEM step of a grain in the fluid: writes drag + buoyancy to `force` (and to the
-  // record's last force), and adds the drag to the sums if `accumulate`. Returns Flags.
-  inline unsigned step(const double* fluid, double* record, const Grain& grain, double dt, bool accumulate,
-                       double force[3]) const;
+  // One DEM step of a grain in the fluid, at velocity `v`: writes drag + buoyancy to
+  // `force` (and to the record's last force), and adds the drag to the sums if
+  // `accumulate`. `grain()` gives the Grain, asked for only when the law is evaluated (its
+  // radius and mass are two more cache lines). Returns Flags.
+  template <class MakeGrain>
+  inline unsigned step(const double* fluid, double* record, const double* v, double dt, bool accumulate,
+                       double force[3], MakeGrain&& grain) const;
 
   // Drag coefficient the DEM step uses at this porosity and slip: the law's times the
   // formulation's factor.
@@ -85,23 +89,25 @@ class GrainDrag {
   double gravityMagnitude_ = 0.0;
 };
 
-// Hot path, inline: a square root, a few multiplications and the record's cache lines.
-inline unsigned GrainDrag::step(const double* fluid, double* r, const Grain& grain, double dt, bool accumulate,
-                                double force[3]) const {
+// Hot path, inline: a square root, a few multiplications and the record's cache lines. The
+// last step's drag is its force less its buoyancy (begin() keeps that so).
+template <class MakeGrain>
+inline unsigned GrainDrag::step(const double* fluid, double* r, const double* v, double dt, bool accumulate,
+                                double force[3], MakeGrain&& grain) const {
   const double gain = r[DragRecord::Gain];
   double ur[3];
-  for (int k = 0; k < 3; ++k) ur[k] = r[DragRecord::Wx + k] - gain * grain.v[k];
+  for (int k = 0; k < 3; ++k) ur[k] = r[DragRecord::Wx + k] - gain * v[k];
   const double slip = std::sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
   unsigned flags = 0;
   if (!(std::fabs(slip - r[DragRecord::CacheSlip]) <= r[DragRecord::CacheWindow]))
-    flags = evaluate(fluid, r, grain, slip, dt);
+    flags = evaluate(fluid, r, grain(), slip, dt);
   const double beta = r[DragRecord::CacheBeta];
   const double lag = r[DragRecord::CacheLag];
   const double now = (1.0 - lag) * beta;
   for (int k = 0; k < 3; ++k) {
-    const double fd = now * ur[k] + lag * r[DragRecord::DragX + k];
-    r[DragRecord::DragX + k] = fd;
-    const double total = fd + r[DragRecord::Bx + k];
+    const double buoyancy = r[DragRecord::Bx + k];
+    const double fd = now * ur[k] + lag * (r[DragRecord::ForceX + k] - buoyancy);
+    const double total = fd + buoyancy;
     force[k] = total;
     r[DragRecord::ForceX + k] = total;
     if (accumulate) r[DragRecord::Fx + k] += fd;
