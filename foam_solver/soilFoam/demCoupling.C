@@ -57,11 +57,12 @@ Foam::demCoupling::demCoupling
     {
         // A run that starts after t = 0 continues from the DEM state written with
         // the fields of its start time.
-        const fileName restart = restartFile(mesh.time().timeName());
+        const word startName = restartName();
+        const fileName restart = restartFile(startName);
         const bool resumed = mesh.time().value() > 0;
         if (resumed)
         {
-            verifyRestartPoint(mesh.time().timeName());
+            verifyRestartPoint(startName);
         }
         dem_ = soilcfd::startLiggghts(MPI_COMM_WORLD, liggghtsOptions(restart, resumed));
         dem_->setFluidProperties(rho_, mu_);

@@ -171,6 +171,9 @@ class demCoupling
         //- Where restart points are kept: demRestart/ in the case
         fileName restartFolder() const;
 
+        //- The name of the restart point of the start time (its value decides)
+        word restartName() const;
+
         //- Where the DEM state of time `timeName` is kept
         fileName restartFile(const word& timeName) const;
 

@@ -50,6 +50,23 @@ Foam::fileName Foam::demCoupling::restartFile(const word& timeName) const
 }
 
 
+Foam::word Foam::demCoupling::restartName() const
+{
+    // OpenFOAM writes a time with more digits than timePrecision asks when it must (to tell
+    // two times apart), but names the start time with timePrecision's: the restart point is
+    // found by its time's value.
+    const scalar t = mesh_.time().value();
+    for (const std::string& name : soilcfd::restartPointTimes(restartFolder()))
+    {
+        if (mag(readScalar(IStringStream(name)()) - t) <= 1e-9*max(mag(t), VSMALL))
+        {
+            return name;
+        }
+    }
+    return mesh_.time().timeName();
+}
+
+
 std::string Foam::demCoupling::resumeAdvice(const word& timeName) const
 {
     const scalar t = readScalar(IStringStream(timeName)());
@@ -112,7 +129,7 @@ void Foam::demCoupling::verifyRestartPoint(const word& timeName)
 
 void Foam::demCoupling::checkResumed(const fileName& restart) const
 {
-    const word timeName = mesh_.time().timeName();
+    const word timeName = restart.nameLessExt();
     const std::string shown = shownFolder + "/" + timeName + ".restart";
     // Only on failure: it reads the earlier restart points
     auto whatToDo = [&]() { return ". What to do: " + resumeAdvice(timeName); };

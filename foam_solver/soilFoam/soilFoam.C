@@ -57,6 +57,7 @@ int main(int argc, char *argv[])
     #include "checkTimeControls.H"
     #include "createTime.H"
     #include "checkRunLength.H"
+    #include "checkStartTime.H"
     #include "createMesh.H"
 
     pimpleControl pimple(mesh);

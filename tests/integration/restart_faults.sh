@@ -254,5 +254,23 @@ for k in 1 2 3; do
   else fail "$name" "$how; ${problem:-$cmpout}"; fi
 done
 
+# A start time written with more digits than timePrecision gives (OpenFOAM widens the name
+# to tell times apart): refused with the fix, then resumed once it is followed
+name=time_precision_short
+rm -rf "$out/$name"
+"$allrun" "${small[@]}" --end 0.001 --out "$out/$name" > "$out/$name.log" 2>&1 || fail "$name" "set-up run failed"
+cfd="$out/$name/run/CFD"
+( cd "$cfd" && rm -rf 0.0* demRestart coupling_* \
+  && sed -i 's/^writeInterval .*/writeInterval 0.0333;/; s/^timePrecision .*/timePrecision 2;/; s/^endTime .*/endTime 0.04;/' system/controlDict \
+  && "$SOILFOAM" > log.first 2>&1 && sed -i 's/^endTime .*/endTime 0.05;/' system/controlDict
+  "$SOILFOAM" > log.refused 2>&1; echo $? > rc.refused
+  sed -i 's/^timePrecision .*/timePrecision 4;/' system/controlDict
+  "$SOILFOAM" > log.resumed 2>&1; echo $? > rc.resumed )
+if [ "$(cat "$cfd/rc.refused" 2>/dev/null)" != 1 ] || ! grep -qF "timePrecision 2 names that time 0.034" "$cfd/log.refused"; then
+  fail "$name" "not refused with the timePrecision advice"
+elif [ "$(cat "$cfd/rc.resumed")" != 0 ] || ! grep -qF "resumed at t = 0.0335" "$cfd/log.resumed"; then
+  fail "$name" "the advice did not lead to a resume"
+else pass "$name" "refused naming timePrecision, resumed at 0.0335 once raised"; fi
+
 echo "$passed passed, $failures failed"
 [ "$failures" -eq 0 ]
