@@ -243,7 +243,8 @@ for k in 1 2 3; do
     if [ -z "$t" ]; then fail "$name" "refused without saying which time to use: $(message)"; continue; fi
     how="$how, refused ($(message | cut -c1-90)...), resumed from $t as told"
     for dir in $(ls "$cfd" | grep -E '^[0-9.]+$'); do
-      [ "$(/usr/bin/python3 -c "print($dir > $t)")" = True ] && rm -rf "$cfd/$dir"
+      [ "$(/usr/bin/python3 -c 'import sys; print(float(sys.argv[1]) > float(sys.argv[2]))' "$dir" "$t")" = True ] \
+        && rm -rf "$cfd/$dir"
     done
     resume "$name" 0.1
   fi
