@@ -127,7 +127,11 @@ class demCoupling
 
         //- A resumed run's script must read the restart file: refused before
         //  LIGGGHTS runs it (it would overwrite its output files) otherwise
-        void requireResumingScript(const std::string& script) const;
+        void requireResumingScript
+        (
+            const std::string& script,
+            const std::string& text
+        ) const;
 
         //- The script and the files it includes, as text
         static std::string scriptText(const std::string& script);
@@ -136,6 +140,7 @@ class demCoupling
         void warnUnusedVariables
         (
             const std::string& script,
+            const std::string& text,
             const soilcfd::LiggghtsOptions& options
         ) const;
 

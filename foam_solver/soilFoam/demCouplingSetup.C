@@ -78,9 +78,13 @@ std::string Foam::demCoupling::scriptText(const std::string& script)
 // A script that does not read the restart file would create its grains anew and, before
 // soilFoam could see that after it ran, truncate the files it writes (a trajectory of the
 // run being resumed): it must name `restart_file`.
-void Foam::demCoupling::requireResumingScript(const std::string& script) const
+void Foam::demCoupling::requireResumingScript
+(
+    const std::string& script,
+    const std::string& text
+) const
 {
-    if (scriptText(script).find("restart_file") != std::string::npos) return;
+    if (text.find("restart_file") != std::string::npos) return;
     throw soilcfd::ConfigError
     (
         script + ": this run resumes at t = " + mesh_.time().timeName() + " from "
@@ -98,10 +102,10 @@ void Foam::demCoupling::requireResumingScript(const std::string& script) const
 void Foam::demCoupling::warnUnusedVariables
 (
     const std::string& script,
+    const std::string& text,
     const soilcfd::LiggghtsOptions& options
 ) const
 {
-    const std::string text = scriptText(script);
     for (const auto& v : options.variables)
     {
         const std::string& name = v.first;
@@ -153,11 +157,12 @@ soilcfd::LiggghtsOptions Foam::demCoupling::liggghtsOptions
             options.variables.push_back({e.keyword(), os.str()});
         }
     }
+    const std::string text = scriptText(options.script);
     if (resumed)
     {
-        requireResumingScript(options.script);
+        requireResumingScript(options.script, text);
     }
-    warnUnusedVariables(options.script, options);
+    warnUnusedVariables(options.script, text, options);
     options.variables.push_back({"restarted", resumed ? "1" : "0"});
     options.variables.push_back({"restart_file", resumed ? restart : "none"});
     if (resumed)
