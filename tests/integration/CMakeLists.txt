@@ -101,6 +101,12 @@ set_tests_properties(shear_settling PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1
 # (1 %), the momentum balance with the distributor holds (1 %) (fluidised_bed.sh).
 add_test(NAME fluidised_bed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluidised_bed.sh ${OUT}/fluidised-bed)
 set_tests_properties(fluidised_bed PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
+# Granular column collapse in a viscous fluid (cases/granular_collapse --smoke): the recipe
+# gives the experiment's loose and dense volume fractions (0.02), no grain is lost, the dense
+# column's base pore pressure is negative and below the loose one's, its run-out shorter
+# (granular_collapse.sh).
+add_test(NAME granular_collapse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/granular_collapse.sh ${OUT}/granular-collapse)
+set_tests_properties(granular_collapse PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
 # Upward seepage through a packed column with periodic sides (cases/seepage_column --quick):
 # pressure drop = drag on the grains to 1 %, flux against the closure at the cells' porosity
 # to 4 %, base force = buoyant weight less drag to 2 % (seepage_check.py).
