@@ -5,7 +5,9 @@ Pouliquen & Aussillous (2011), point by point.
     compare.py RESULTS_DIR RUN... [--check]
 
 RUN is <packing>_<fluid> (loose_viscous, dense_dry, ...), each a folder of RESULTS_DIR with
-its collapse.json (analyse.py). Writes RESULTS_DIR/comparison.json, comparison.csv and
+its collapse.json (analyse.py). Writes RESULTS_DIR/comparison.json, comparison.csv,
+point_by_point.csv (each wet run's front over L_i and base pore pressure over P' at the
+experiment's sample times, at the same t / sqrt(H0 / g), against the experiment's) and
 comparison.png (front and base pore pressure of every run, in the units of the column);
 --doc copies them into the documentation (docs/img, docs/granular_collapse).
 
@@ -41,6 +43,22 @@ RONDON = {
     "dense_plateau_over_P_prime": -0.14,
     "phi0": {"loose": 0.55, "dense": 0.60},
 }
+
+# Their L(t) and P(t), read off the figure (rondon2011.md, section 4: L to 0.1 cm, P to 5 Pa),
+# in the columns' units: t over sqrt(H0 / g) (H0 4.8 cm loose, 4.2 cm dense), L over the
+# initial length, P over P' (388 Pa loose, 371 Pa dense).
+RONDON_T_IN = {"loose": math.sqrt(0.048 / 9.81), "dense": math.sqrt(0.042 / 9.81)}
+RONDON_FRONT = {  # t [s], L [cm]
+    "loose": ([0, 0.6, 1.25, 1.9, 2.5, 3.2, 3.9, 4.5, 5.2, 5.8],
+              [6.9, 16.3, 19.7, 20.3, 20.7, 20.9, 21.1, 21.15, 21.15, 21.15]),
+    "dense": ([0, 0.6, 1.25, 1.9, 2.5, 3.2, 3.9, 4.5, 5.2, 5.8, 6.3, 8, 10],
+              [7.1, 8.75, 8.4, 9.25, 9.55, 9.8, 10.5, 11.15, 11.5, 11.7, 12.0, 12.05, 12.05])}
+RONDON_PRESSURE = {  # t [s], P [Pa]
+    "loose": ([1, 2, 3, 4.5, 6, 7, 8, 10, 12, 15, 20, 25, 30],
+              [132, 143, 125, 105, 81, 64, 50, 37, 20, 6, 0, 0, 0]),
+    "dense": ([1, 2, 3, 4.5, 6, 7, 8, 10, 12, 15, 20, 25, 30],
+              [-125, -64, -51, -52, -53, -57, -47, -29, -19, -19, -9, -7, 0])}
+RONDON_P_PRIME = {"loose": 388.0, "dense": 371.0}
 
 ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
 ap.add_argument("results")
@@ -108,6 +126,39 @@ for f in fluids:
             "t90_dense_over_loose": ratio(de["t90"], lo["t90"]), "t90_dense_over_loose_rondon": 5.0 / 1.2,
             "final_height_dense_over_loose": ratio(de["height_final"], lo["height_final"]),
         }
+
+
+def point_by_point(r, c):
+    """The run's front (over L_i) and averaged base pore pressure (over P') at the
+    experiment's sample times, taken at the same t / sqrt(H0 / g), against its values."""
+    with open(os.path.join(args.results, r, "collapse.csv")) as fh:
+        data = list(csv.DictReader(fh))
+    t = [float(x["t_s"]) / c["t_inertial"] for x in data]
+    front = [float(x["front_m"]) / c["front_start"] for x in data]
+    pres = [float(x["p_over_P_prime"]) for x in data]
+    out = []
+    for what, (ts, ys), scale, model in (("front_over_Li", RONDON_FRONT[c["packing"]], None, front),
+                                         ("p_over_P_prime", RONDON_PRESSURE[c["packing"]], RONDON_P_PRIME[c["packing"]], pres)):
+        if what == "p_over_P_prime" and not c["pressure"]:
+            continue
+        for te, ye in zip(ts, ys):
+            tt = te / RONDON_T_IN[c["packing"]]
+            if tt > t[-1] or tt == 0:
+                continue
+            k = min(range(len(t)), key=lambda j: abs(t[j] - tt))
+            exp = ye / scale if scale else ye / ys[0]
+            out.append({"run": r, "quantity": what, "t_over_t_in": tt, "experiment": exp, "model": model[k],
+                        "difference": model[k] - exp})
+    return out
+
+
+points = [row for r, c in runs.items() if c["fluid"] != "dry" for row in point_by_point(r, c)]
+comparison["point_by_point"] = points
+with open(os.path.join(args.results, "point_by_point.csv"), "w", newline="") as fh:
+    w = csv.DictWriter(fh, fieldnames=["run", "quantity", "t_over_t_in", "experiment", "model", "difference"])
+    w.writeheader()
+    for row in points:
+        w.writerow({k: ("%.4g" % v if isinstance(v, float) else v) for k, v in row.items()})
 with open(os.path.join(args.results, "comparison.json"), "w") as fh:
     json.dump(comparison, fh, indent=1)
 with open(os.path.join(args.results, "comparison.csv"), "w", newline="") as fh:
@@ -136,38 +187,43 @@ for r, c in runs.items():
     with open(os.path.join(args.results, r, "collapse.csv")) as fh:
         data = list(csv.DictReader(fh))
     t = [float(x["t_s"]) / c["t_inertial"] for x in data]
-    ax[0].plot(t, [float(x["front_over_L0"]) for x in data], styles[c["fluid"]], color=colours[c["packing"]], label=r)
+    ax[0].plot(t, [float(x["front_m"]) / c["front_start"] for x in data], styles[c["fluid"]], color=colours[c["packing"]], label=r)
     if c["pressure"]:
         ax[1].plot(t, [float(x["p_over_P_prime"]) for x in data], styles[c["fluid"]], color=colours[c["packing"]], label=r)
     with open(os.path.join(args.results, r, "deposit.csv")) as fh:
         dep = list(csv.DictReader(fh))
     ax[2].plot([float(x["x_m"]) / c["L0"] for x in dep], [float(x["h_end_m"]) / c["H0"] for x in dep],
                styles[c["fluid"]], color=colours[c["packing"]], label=r)
-ax[0].axhline(1 + RONDON["runout_over_Li"]["loose"], color=colours["loose"], lw=0.6, alpha=0.6)
-ax[0].axhline(1 + RONDON["runout_over_Li"]["dense"], color=colours["dense"], lw=0.6, alpha=0.6)
+for packing in ("loose", "dense"):
+    t, L = RONDON_FRONT[packing]
+    ax[0].plot([x / RONDON_T_IN[packing] for x in t], [y / L[0] for y in L], "o", ms=4, mfc="none",
+               color=colours[packing], label="Rondon et al. 2011, " + packing)
+    t, P = RONDON_PRESSURE[packing]
+    ax[1].plot([x / RONDON_T_IN[packing] for x in t], [y / RONDON_P_PRIME[packing] for y in P], "o", ms=4,
+               mfc="none", color=colours[packing], label="Rondon et al. 2011, " + packing)
 ax[0].set_xlabel("t / sqrt(H0 / g)")
-ax[0].set_ylabel("front L / L0")
-ax[0].set_title("thin lines: Rondon et al. (2011), final front")
-ax[0].legend()
-ax[1].axhline(RONDON["peak_over_P_prime"]["loose"], color=colours["loose"], lw=0.6, alpha=0.6)
-ax[1].axhline(RONDON["peak_over_P_prime"]["dense"], color=colours["dense"], lw=0.6, alpha=0.6)
+ax[0].set_xlim(0, max(c["t_end"] / c["t_inertial"] for c in runs.values()))
+ax[0].set_ylabel("front L / L_i")
+ax[0].set_title("front (circles: the experiment)")
+ax[0].legend(fontsize=7)
 ax[1].axhline(0, color="k", lw=0.5)
 ax[1].set_xlabel("t / sqrt(H0 / g)")
+ax[1].set_xlim(0, max(c["t_end"] / c["t_inertial"] for c in runs.values()))
 ax[1].set_ylabel("base excess pore pressure / P'")
-ax[1].set_title("at x = L0 / 3; thin lines: Rondon's extremes")
-ax[1].legend()
+ax[1].set_title("on the floor at x = L0 / 3 (circles: the experiment)")
+ax[1].legend(fontsize=7)
 ax[2].set_xlabel("x / L0")
 ax[2].set_ylabel("final deposit h / H0")
 ax[2].set_title("h: the grains' volume per length over phi0 T")
 ax[2].set_xlim(0, 1 + 1.3 * max(max(c["runout_over_Li"] for c in runs.values()), RONDON["runout_over_Li"]["loose"]))
-ax[2].legend()
+ax[2].legend(fontsize=7)
 fig.tight_layout()
 plotting.save(fig, os.path.join(args.results, "comparison.png"))
 if args.doc:
     docs = os.path.join(plotting.ROOT, "docs")
     os.makedirs(os.path.join(docs, "granular_collapse"), exist_ok=True)
     shutil.copy(os.path.join(args.results, "comparison.png"), os.path.join(docs, "img", "granular_collapse.png"))
-    for name in ("comparison.json", "comparison.csv"):
+    for name in ("comparison.json", "comparison.csv", "point_by_point.csv"):
         shutil.copy(os.path.join(args.results, name), os.path.join(docs, "granular_collapse", name))
 
 if args.check:
