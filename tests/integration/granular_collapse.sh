@@ -18,6 +18,8 @@ bad "--packings 'medium': expected loose, dense or loose,dense" --packings mediu
 bad "--fluids 'viscous,air': expected viscous, water or dry" --fluids viscous,air
 bad "--grains '50': expected a whole number >= 200" --grains 50
 bad "--cell '1': expected a number >= 2" --cell 1
+bad "--friction '0.5': expected two numbers >= 0, the sliding and the rolling friction" --friction 0.5
+bad "--eta '0': expected a number > 0" --eta 0
 bad "unknown option '--gate'" --gate 1
 
 "$allrun" --smoke --out "$out/smoke" --check
