@@ -9,9 +9,15 @@ divided by the strip area 2 dr t_slot, averaged over the last `--samples` dumps 
 settled window). Dip ratio = sigma at the centre (two innermost strips) / maximum of the
 profile smoothed over three strips. Pile height = top grain above the base; angle of
 repose = slope of the free surface between 20 % and 80 % of the pile's half-width.
+Total base stress (wet): the effective stress above plus the pore water's pressure on the
+base, its hydrostatic part rho_f g depth stated apart and its excess from the CFD (probed in
+each base cell, folded like the strips; integrated over the base for the force).
 Checks: integral of sigma over the base = weight of the grains less the fluid's force on
 them (buoyancy and any drag of water still moving), within 2 % (the pile is at rest, so
-this is its momentum balance); no grain lost. The buoyant weight alone is reported too.
+this is its momentum balance); wet, the total base load (contacts, plus the water's
+pressure on the floor, less the water's force on the glued base grains) = the pile's weight
+plus the water's, within 2 % (the tank's momentum balance); no grain lost. The buoyant
+weight alone is reported too.
 Writes RESULTS_DIR/VARIANT/{profile.csv, summary.json, force_chains.png}.
 """
 import argparse
@@ -50,6 +56,39 @@ def read_contacts(path):
     return [[r[6], r[7]] + r[0:6] + r[8:11] for r in rows]
 
 
+def sample_rows(rows, times):
+    """The rows of a function object's output nearest to each of the given times."""
+    return [min(rows, key=lambda r: abs(r[0] - t)) for t in times]
+
+
+def total_stress(vdir, p, sampled, grains, n):
+    """The water's share of the base's load, wet runs: the pore pressure on the floor (the
+    hydrostatic rho_f g depth, stated apart, plus the CFD's excess, integrated over the base
+    and probed in each base cell), and the fluid's force on the glued base grains, averaged
+    over the sampled dumps. Their sum with the grains' contacts is the base's total load;
+    at rest it equals the pile's weight plus the water's: the momentum balance of the tank."""
+    from foam_results import function_object
+    cfd = os.path.join(vdir, "run", "CFD")
+    times = [step_of(f) * p["dt_dem"] for f in sampled]
+    rho_f, g = p["rho_f"], 9.81
+    area = 2 * p["X"] * p["t_slot"]
+    excess = sum(r[1] for r in sample_rows(function_object(cfd, "baseExcessPressure", "surfaceFieldValue.dat"), times)) / n
+    probes = [r[1:] for r in sample_rows(function_object(cfd, "basePressure", "p"), times)]
+    excess_cells = [rho_f * sum(col) / n for col in zip(*probes)]
+    base_fluid_z = 0.0
+    for f in sampled:
+        base_fluid_z += sum(q["f_cfd[3]"] for q in read_grains(f) if int(q["type"]) == 2) / n
+    volume = {t: sum(4 / 3 * math.pi * q["radius"] ** 3 for q in grains if int(q["type"]) == t) for t in (1, 2)}
+    depth = p["water_depth"]
+    return {
+        "area": area, "hydrostatic_pressure": rho_f * g * depth,
+        "hydrostatic_force": rho_f * g * depth * area, "excess_pressure_force": rho_f * excess,
+        "excess_pressure_cells": excess_cells,
+        "fluid_force_on_base_grains_z": base_fluid_z,
+        "water_weight": rho_f * g * (area * depth - volume[1] - volume[2]),
+    }
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("results")
@@ -81,6 +120,7 @@ def main():
         for f in grain_files[-a.samples:]:
             fluid_z += sum(q["f_cfd[3]"] for q in read_grains(f) if int(q["type"]) == 1) / a.samples
     supported = gravity - fluid_z if p["wet"] else gravity
+    water = total_stress(vdir, p, grain_files[-a.samples:], grains, a.samples) if p["wet"] else None
     in_hopper = sum(1 for q in pile if q["z"] > p["z_out"])
 
     dr = 2 * p["d1"]
@@ -130,10 +170,25 @@ def main():
     mean_f = sum(mags) / len(mags) if mags else 0.0
     cov_f = math.sqrt(sum((m - mean_f) ** 2 for m in mags) / len(mags)) / mean_f if mean_f > 0 else float("nan")
 
+    # the total base stress: the grains' (effective) plus the pore water's, hydrostatic and
+    # excess (the base cells' probes, folded about the axis like the strips)
+    if water:
+        nx = len(water["excess_pressure_cells"])
+        h = 2 * p["X"] / nx
+        xc = [-p["X"] + (k + 0.5) * h for k in range(nx)]
+        pore_excess = []
+        for rk in r:
+            vals = [water["excess_pressure_cells"][k] for k in range(nx) if abs(abs(xc[k]) - rk) < 0.5 * h]
+            if not vals:   # r between cell centres: the nearest cells on both sides
+                vals = [min(zip((abs(abs(x) - rk) for x in xc), water["excess_pressure_cells"]))[1]]
+            pore_excess.append(sum(vals) / len(vals))
+    else:
+        pore_excess = [0.0] * nbins
+    hydro = water["hydrostatic_pressure"] if water else 0.0
     with open(os.path.join(vdir, "profile.csv"), "w") as f:
-        f.write("variant,r,sigma_zz\n")
-        for rk, sk in zip(r, sigma):
-            f.write(f"{a.variant},{rk:.6g},{sk:.6g}\n")
+        f.write("variant,r,sigma_zz,pore_excess,pore_hydrostatic,sigma_total\n")
+        for rk, sk, pe in zip(r, sigma, pore_excess):
+            f.write(f"{a.variant},{rk:.6g},{sk:.6g},{pe:.6g},{hydro:.6g},{sk + pe + hydro:.6g}\n")
     summary = dict(p)
     summary.update({
         "variant": a.variant, "grains": len(pile), "grains_lost": lost,
@@ -145,14 +200,28 @@ def main():
         "fluid_force_on_pile_z": fluid_z, "weight_less_fluid_force": supported,
         "base_force_over_weight_less_fluid_force": total / supported,
         "contact_force_mean": mean_f, "contact_force_cov": cov_f,
+        "water": water,
         "samples_averaged": len(window), "sample_steps": [step_of(f) for f in contact_files[-a.samples:]],
     })
+    if water:
+        # total base load: the grains' contacts, the water's pressure on the floor, less the
+        # water's (upward) force on the glued grains, which the floor does not carry
+        load = total + water["hydrostatic_force"] + water["excess_pressure_force"] - water["fluid_force_on_base_grains_z"]
+        summary.update({"base_load_total": load, "pile_and_water_weight": gravity + water["water_weight"],
+                        "base_load_total_over_weights": load / (gravity + water["water_weight"]),
+                        "total_without_hydrostatic": load - water["hydrostatic_force"],
+                        "pile_weight_plus_water_weight_less_hydrostatic": gravity + water["water_weight"] - water["hydrostatic_force"]})
+    else:
+        summary.update({"base_load_total": total, "pile_and_water_weight": gravity,
+                        "base_load_total_over_weights": total / gravity})
     json.dump(summary, open(os.path.join(vdir, "summary.json"), "w"), indent=2)
     print(f"sandpile {a.variant}: {len(pile)} grains ({lost} lost, {in_hopper} left in the hopper), "
           f"height {1e3*height:.1f} mm, angle of repose {repose:.1f} deg, dip ratio {dip:.3f} "
           f"(sigma centre {s_centre:.1f} Pa, max {smax:.1f} Pa at r = {1e3*r_peak:.0f} mm), "
           f"contact force CoV {cov_f:.3f}, base force / {'buoyant ' if p['wet'] else ''}weight = {total/weight:.4f}"
-          + (f", / (weight - fluid force) = {total/supported:.4f}" if p["wet"] else ""))
+          + (f", / (weight - fluid force) = {total/supported:.4f}" if p["wet"] else "")
+          + (f"; total base load (contacts + pore water) / (grains' + water's weight) = "
+             f"{summary['base_load_total_over_weights']:.4f}" if water else ""))
 
     plt = plotting.pyplot()
     if plt is not None:
@@ -187,6 +256,8 @@ def main():
             fails.append(f"base force / (weight - fluid force) = {total/supported:.4f}, not within 2 %")
         if in_hopper:
             fails.append(f"{in_hopper} grains still in the hopper")
+        if water and abs(summary["base_load_total_over_weights"] - 1) > 0.02:
+            fails.append(f"total base load / (grains' + water's weight) = {summary['base_load_total_over_weights']:.4f}, not within 2 %")
         if fails:
             sys.exit(f"FAIL {a.variant}: " + "; ".join(fails))
 

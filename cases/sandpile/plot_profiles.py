@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Combines the variants: results/profiles.csv, results/summary.json, results/base_stress.png
-(the base stress profiles together, like the seed paper's Fig. 2b).
+(the base stress profiles together, like the seed paper's Fig. 2b) and
+results/base_stress_total.png (effective against total, the total less its hydrostatic part,
+which the legend states).
 usage: plot_profiles.py RESULTS_DIR VARIANT..."""
 import csv
 import json
@@ -17,9 +19,9 @@ for v in variants:
     rows += list(csv.DictReader(open(os.path.join(res, v, "profile.csv"))))
     summaries[v] = json.load(open(os.path.join(res, v, "summary.json")))
 with open(os.path.join(res, "profiles.csv"), "w") as f:
-    f.write("variant,r,sigma_zz\n")
+    f.write("variant,r,sigma_zz,pore_excess,pore_hydrostatic,sigma_total\n")
     for r in rows:
-        f.write(f"{r['variant']},{r['r']},{r['sigma_zz']}\n")
+        f.write(f"{r['variant']},{r['r']},{r['sigma_zz']},{r['pore_excess']},{r['pore_hydrostatic']},{r['sigma_total']}\n")
 json.dump(summaries, open(os.path.join(res, "summary.json"), "w"), indent=2)
 print("sandpile: variant        grains  height[mm]  repose[deg]  dip ratio  force CoV  base/weight  wall[s]")
 for v, s in summaries.items():
@@ -41,3 +43,21 @@ if plt is not None:
     ax.grid(alpha=0.3)
     fig.tight_layout()
     plotting.save_figure(fig, os.path.join(res, "base_stress.png"), "sandpile_base_stress.png", smoke=smoke, dpi=130)
+
+    # effective (the grains' contacts) against total (plus the pore water), one plot
+    fig, ax = plt.subplots(figsize=(6.5, 4.2))
+    for v in variants:
+        r = [x for x in rows if x["variant"] == v]
+        rr = [1e3 * float(x["r"]) for x in r]
+        ax.plot(rr, [float(x["sigma_zz"]) for x in r], styles.get(v, "-"), lw=1, label=f"{v}: effective")
+        hydro = float(r[0]["pore_hydrostatic"]) if r else 0.0
+        if hydro:
+            ax.plot(rr, [float(x["sigma_total"]) - hydro for x in r], styles.get(v, "-"), lw=2.2, alpha=0.6,
+                    label=f"{v}: total less hydrostatic ({hydro:.0f} Pa)")
+    ax.set_xlabel("distance from the pile axis r [mm]")
+    ax.set_ylabel("vertical stress on the base [Pa]")
+    ax.set_title("Base stress: effective (contacts) and total (contacts + pore water)", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    plotting.save_figure(fig, os.path.join(res, "base_stress_total.png"), "sandpile_base_stress_total.png", smoke=smoke, dpi=130)

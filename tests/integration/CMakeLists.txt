@@ -42,7 +42,9 @@ set_tests_properties(consolidation3d_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_
                      LABELS integration TIMEOUT 900)
 
 # Sandpile, four variants at smoke size: no grain lost, hopper emptied, and the base carries
-# the pile's weight less the fluid's force on it (momentum balance of a pile at rest) to 2 %.
+# the pile's weight less the fluid's force on it (momentum balance of a pile at rest) to 2 %;
+# wet, the total base load (contacts plus the pore water) carries the pile's and the water's
+# weight to 2 % (the tank's momentum balance).
 add_test(NAME sandpile_smoke
          COMMAND ${CMAKE_SOURCE_DIR}/cases/sandpile/Allrun --smoke --check --out ${OUT}/sandpile)
 set_tests_properties(sandpile_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
