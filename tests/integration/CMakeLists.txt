@@ -103,6 +103,11 @@ set_tests_properties(shear_settling PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1
 # (1 %), the momentum balance with the distributor holds (1 %) (fluidised_bed.sh).
 add_test(NAME fluidised_bed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluidised_bed.sh ${OUT}/fluidised-bed)
 set_tests_properties(fluidised_bed PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
+# Sandpile ensemble driver (cases/sandpile/ensemble --smoke, dry and wet, two seeds, two at a
+# time): every pile's checks (no grain lost, hopper empty, base force and total base load
+# within 2 %), the table, and the resume of a stopped study (sandpile_ensemble.sh).
+add_test(NAME sandpile_ensemble COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sandpile_ensemble.sh ${OUT}/sandpile-ensemble)
+set_tests_properties(sandpile_ensemble PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
 # Granular column collapse in a viscous fluid (cases/granular_collapse --smoke): the recipe
 # gives the experiment's loose and dense volume fractions (0.02), no grain is lost, the dense
 # column's base pore pressure is negative and below the loose one's, its run-out shorter

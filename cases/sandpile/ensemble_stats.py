@@ -1,0 +1,108 @@
+#!/usr/bin/python3
+"""Sandpile ensemble: every pile's summary into one table, per contact law and variant, and
+the differences the seed paper's claims are about.
+
+    ensemble_stats.py OUT_DIR SUMMARY.json ...
+
+Each SUMMARY is one pile's summary.json (analyze.py). Writes OUT_DIR/ensemble.csv (one row
+per pile), OUT_DIR/ensemble.json (per contact law and variant: n, mean, standard deviation
+and standard error of each measure; per comparison: the difference of the dip ratios, its
+standard error sqrt(se_a^2 + se_b^2), whether it is resolved (|difference| >= 2 standard
+errors), and the piles per variant that would resolve a difference of 0.05 at two standard
+errors with the scatter measured so far: n = (sd_a^2 + sd_b^2) / 0.025^2), OUT_DIR/ensemble.md
+(the same as tables) and OUT_DIR/dip_ratio.png (every pile, and mean +- standard error).
+"""
+import csv
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.environ.get("SOILCFD_TOOLS") or
+                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import plotting  # noqa: E402
+from seed_stats import VARIANTS, stats  # noqa: E402
+
+FIELDS = ["dip_ratio", "pile_height", "angle_of_repose_deg", "contact_force_cov",
+          "base_force_over_weight_less_fluid_force", "base_load_total_over_weights", "wall_seconds"]
+# The seed paper's claims, as differences b - a of the dip ratio
+COMPARISONS = [("dry", "dry-rolling", "rolling resistance, dry"),
+               ("wet", "wet-rolling", "rolling resistance, wet"),
+               ("dry", "wet", "water, without rolling resistance"),
+               ("dry-rolling", "wet-rolling", "water, with rolling resistance")]
+RESOLVE = 0.05   # the difference in dip ratio each comparison should resolve at two standard errors
+
+
+def main():
+    out, paths = sys.argv[1], sys.argv[2:]
+    piles = [json.load(open(p)) for p in paths]
+    with open(os.path.join(out, "ensemble.csv"), "w", newline="") as f:
+        w = csv.writer(f)
+        w.writerow(["contact", "variant", "seed"] + FIELDS)
+        for e in piles:
+            w.writerow([e["contact"], e["variant"], e["seed"]] + [e.get(k) for k in FIELDS])
+    result = {"piles": len(piles), "resolve_dip_difference": RESOLVE, "groups": {}, "comparisons": []}
+    lines = ["| contact | variant | piles | dip ratio mean ± s.e. (s.d.) | height [mm] | repose [deg] | contact-force CoV | total base load / weights |",
+             "|---|---|---|---|---|---|---|---|"]
+    contacts = sorted({e["contact"] for e in piles})
+    for c in contacts:
+        result["groups"][c] = {}
+        for v in VARIANTS:
+            rows = [e for e in piles if e["contact"] == c and e["variant"] == v]
+            if not rows:
+                continue
+            g = {k: stats([r[k] for r in rows if r.get(k) is not None]) for k in FIELDS
+                 if any(r.get(k) is not None for r in rows)}
+            g["seeds"] = sorted(int(r["seed"]) for r in rows)
+            result["groups"][c][v] = g
+            d = g["dip_ratio"]
+            load = g.get("base_load_total_over_weights", {}).get("mean", float("nan"))
+            lines.append(f"| {c} | {v} | {d['n']} | {d['mean']:.3f} ± {d['se']:.3f} ({d['sd']:.3f}) | "
+                         f"{1e3 * g['pile_height']['mean']:.1f} | {g['angle_of_repose_deg']['mean']:.1f} | "
+                         f"{g['contact_force_cov']['mean']:.3f} | {load:.4f} |")
+    lines += ["", "| contact | claim | difference of dip ratio (b − a) ± s.e. | resolved at 2 s.e.? | piles per variant to resolve 0.05 |",
+              "|---|---|---|---|---|"]
+    for c in contacts:
+        groups = result["groups"][c]
+        for a, b, what in COMPARISONS:
+            if a not in groups or b not in groups:
+                continue
+            da, db = groups[a]["dip_ratio"], groups[b]["dip_ratio"]
+            diff = db["mean"] - da["mean"]
+            se = math.sqrt(da["se"] ** 2 + db["se"] ** 2)
+            need = math.ceil((da["sd"] ** 2 + db["sd"] ** 2) / (RESOLVE / 2) ** 2) if math.isfinite(se) else None
+            resolved = bool(math.isfinite(se) and abs(diff) >= 2 * se)
+            result["comparisons"].append({"contact": c, "a": a, "b": b, "claim": what, "difference": diff, "se": se,
+                                          "resolved": resolved, "piles_needed_per_variant": need,
+                                          "piles_now": [da["n"], db["n"]]})
+            lines.append(f"| {c} | {what}: {b} − {a} | {diff:+.3f} ± {se:.3f} | {'yes' if resolved else 'no'} | "
+                         f"{need if need is not None else 'unknown (one pile each)'} (now {da['n']}, {db['n']}) |")
+    json.dump(result, open(os.path.join(out, "ensemble.json"), "w"), indent=1)
+    open(os.path.join(out, "ensemble.md"), "w").write("\n".join(lines) + "\n")
+    for line in lines:
+        if line.startswith("| ") and not line.startswith("| contact"):
+            print("sandpile ensemble: " + line)
+
+    plt = plotting.pyplot()
+    if plt is not None:
+        fig, ax = plt.subplots(figsize=(7, 4))
+        labels = []
+        for x, (c, v) in enumerate((c, v) for c in contacts for v in VARIANTS if v in result["groups"][c]):
+            vals = [e["dip_ratio"] for e in piles if e["contact"] == c and e["variant"] == v]
+            ax.plot([x] * len(vals), vals, "o", color="0.6", ms=4)
+            d = result["groups"][c][v]["dip_ratio"]
+            ax.errorbar([x + 0.18], [d["mean"]], yerr=[d["se"] if math.isfinite(d["se"]) else 0], fmt="s",
+                        color="k", capsize=4)
+            labels.append(f"{v}\n{c}" if len(contacts) > 1 else v)
+        ax.axhline(1.0, color="grey", lw=0.8, ls=":")
+        ax.set_xticks(range(len(labels)))
+        ax.set_xticklabels(labels, fontsize=8)
+        ax.set_ylabel("dip ratio  sigma(centre) / sigma_max")
+        ax.set_title(f"{len(piles)} piles: each pile (grey), mean ± standard error (black)", fontsize=9)
+        fig.tight_layout()
+        plotting.save(fig, os.path.join(out, "dip_ratio.png"), dpi=120)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# Sandpile ensemble driver (cases/sandpile/ensemble) at smoke size: two variants (dry, wet)
+# x two seeds, two piles at a time. Asserted from the piles' summaries: no grain lost, the
+# hopper empty, the base force carries the weight less the fluid's force (2 %: the pile at
+# rest), and wet, the total base load (contacts plus pore water) the grains' and the water's
+# weight (2 %: the tank's momentum balance); the table has both variants with their
+# standard errors. Then the resume: the same command again runs nothing; with one pile's
+# summary removed (a pile stopped mid-run) it runs that pile only. Bad options are refused
+# before anything is made.
+set -euo pipefail
+out=$1
+root=$(cd "$(dirname "$0")/../.." && pwd)
+rm -rf "$out"; mkdir -p "$out"
+ens="$root/cases/sandpile/ensemble"
+refused() {   # refused EXPECTED ARGS...: exit 2 with EXPECTED, nothing made
+  local expect=$1 err rc=0; shift
+  err=$("$ens" "$@" 2>&1 >/dev/null) || rc=$?
+  [ "$rc" = 2 ] && [[ "$err" == *"$expect"* ]] && [ ! -e "$out/bad" ] \
+    || { echo "FAIL: ensemble $*: exit $rc, '$err' (expected exit 2 and '$expect')"; exit 1; }
+  echo "ok   refused: ensemble $* -> $err"
+}
+refused "--out DIR is required" --smoke
+refused "--variants 'dry,moist': expected dry, dry-rolling, wet or wet-rolling" --variants dry,moist --out "$out/bad"
+refused "--seeds '0': expected a whole number >= 1" --seeds 0 --out "$out/bad"
+refused "--contacts 'linear': expected hooke, hertz or hooke,hertz" --contacts linear --out "$out/bad"
+args=(--smoke --variants dry,wet --seeds 2 --jobs 2 --check --out "$out/study")
+"$ens" "${args[@]}"
+/usr/bin/python3 - "$out/study" <<'PY'
+import glob, json, sys
+ok = True
+def need(cond, what):
+    global ok
+    print(("ok   " if cond else "FAIL ") + what)
+    ok = ok and cond
+piles = [json.load(open(f)) for f in glob.glob(sys.argv[1] + "/hooke/*/*/summary.json")]
+need(len(piles) == 4, "%d piles (4 expected)" % len(piles))
+for p in piles:
+    name = "%s seed %s" % (p["variant"], p["seed"])
+    need(p["grains_lost"] == 0 and p["grains_left_in_hopper"] == 0, name + ": no grain lost, the hopper empty")
+    need(abs(p["base_force_over_weight_less_fluid_force"] - 1) <= 0.02,
+         name + ": base force / (weight - fluid force) = %.4f" % p["base_force_over_weight_less_fluid_force"])
+    if p["wet"]:
+        need(abs(p["base_load_total_over_weights"] - 1) <= 0.02,
+             name + ": total base load / (grains' + water's weight) = %.4f" % p["base_load_total_over_weights"])
+e = json.load(open(sys.argv[1] + "/ensemble.json"))
+need(sorted(e["groups"]["hooke"]) == ["dry", "wet"] and all(g["dip_ratio"]["n"] == 2 for g in e["groups"]["hooke"].values()),
+     "the table has both variants, two piles each")
+sys.exit(0 if ok else 1)
+PY
+again=$("$ens" "${args[@]}")
+again=${again%%$'\n'*}
+[[ "$again" == *"4 done, 0 to run"* ]] || { echo "FAIL the same command again: '$again' (expected 4 done, 0 to run)"; exit 1; }
+echo "ok   resumed with nothing to do: $again"
+rm "$out/study/hooke/wet_67867979/wet/summary.json"
+again=$("$ens" "${args[@]}")
+[[ "$again" == *"3 done, 1 to run"* && "$again" == *"wet seed 67867979: ok"* ]] \
+  || { echo "FAIL after a pile lost its summary: '$again' (expected 3 done, 1 to run, and that pile run)"; exit 1; }
+echo "ok   a stopped pile is run again, the others kept: ${again%%$'\n'*}"
