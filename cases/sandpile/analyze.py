@@ -18,6 +18,8 @@ this is its momentum balance); wet, the total base load (contacts, plus the wate
 pressure on the floor, less the water's force on the glued base grains) = the pile's weight
 plus the water's, within 2 % (the tank's momentum balance); no grain lost. The buoyant
 weight alone is reported too.
+Homogeneity and fabric (fabric.py): the local void ratio's CoV, the contact forces' CoV and
+exponential tail, the fabric tensor's anisotropy in the core and on the flanks.
 Writes RESULTS_DIR/VARIANT/{profile.csv, summary.json, force_chains.png}.
 """
 import argparse
@@ -31,6 +33,9 @@ import sys
 sys.path.insert(0, os.environ.get("SOILCFD_TOOLS") or
                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
 import plotting  # noqa: E402
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import fabric  # noqa: E402
 
 
 def step_of(path):
@@ -185,6 +190,8 @@ def main():
     else:
         pore_excess = [0.0] * nbins
     hydro = water["hydrostatic_pressure"] if water else 0.0
+    homogeneity = fabric.measure(pile, window[-1], base_ids, z_base, cols, extent, height, dr, t_slot, p["d2"], mags)
+
     with open(os.path.join(vdir, "profile.csv"), "w") as f:
         f.write("variant,r,sigma_zz,pore_excess,pore_hydrostatic,sigma_total\n")
         for rk, sk, pe in zip(r, sigma, pore_excess):
@@ -200,7 +207,12 @@ def main():
         "fluid_force_on_pile_z": fluid_z, "weight_less_fluid_force": supported,
         "base_force_over_weight_less_fluid_force": total / supported,
         "contact_force_mean": mean_f, "contact_force_cov": cov_f,
-        "water": water,
+        "water": water, "homogeneity": homogeneity,
+        "void_ratio_cov": homogeneity["void_ratio_cov"], "force_tail_beta": homogeneity["force_tail_beta"],
+        "fabric_anisotropy_core": homogeneity["fabric_core"].get("anisotropy"),
+        "fabric_anisotropy_flank": homogeneity["fabric_flank"].get("anisotropy"),
+        "fabric_anisotropy_xz_core": homogeneity["fabric_core"].get("anisotropy_xz"),
+        "fabric_anisotropy_xz_flank": homogeneity["fabric_flank"].get("anisotropy_xz"),
         "samples_averaged": len(window), "sample_steps": [step_of(f) for f in contact_files[-a.samples:]],
     })
     if water:

@@ -10,7 +10,8 @@ and standard error of each measure; per comparison: the difference of the dip ra
 standard error sqrt(se_a^2 + se_b^2), whether it is resolved (|difference| >= 2 standard
 errors), and the piles per variant that would resolve a difference of 0.05 at two standard
 errors with the scatter measured so far: n = (sd_a^2 + sd_b^2) / 0.025^2), OUT_DIR/ensemble.md
-(the same as tables) and OUT_DIR/dip_ratio.png (every pile, and mean +- standard error).
+(the same as tables, with the homogeneity and fabric measures of fabric.py per variant) and
+OUT_DIR/dip_ratio.png (every pile, and mean +- standard error).
 """
 import csv
 import json
@@ -25,7 +26,12 @@ import plotting  # noqa: E402
 from seed_stats import VARIANTS, stats  # noqa: E402
 
 FIELDS = ["dip_ratio", "pile_height", "angle_of_repose_deg", "contact_force_cov",
-          "base_force_over_weight_less_fluid_force", "base_load_total_over_weights", "wall_seconds"]
+          "base_force_over_weight_less_fluid_force", "base_load_total_over_weights", "wall_seconds",
+          "void_ratio_cov", "force_tail_beta", "fabric_anisotropy_xz_core", "fabric_anisotropy_xz_flank",
+          "fabric_anisotropy_core", "fabric_anisotropy_flank"]
+HOMOGENEITY = [("void_ratio_cov", "void ratio CoV"), ("contact_force_cov", "contact-force CoV"),
+               ("force_tail_beta", "force tail beta"), ("fabric_anisotropy_xz_core", "fabric anisotropy (x-z), core"),
+               ("fabric_anisotropy_xz_flank", "fabric anisotropy (x-z), flank")]
 # The seed paper's claims, as differences b - a of the dip ratio
 COMPARISONS = [("dry", "dry-rolling", "rolling resistance, dry"),
                ("wet", "wet-rolling", "rolling resistance, wet"),
@@ -78,6 +84,15 @@ def main():
                                           "piles_now": [da["n"], db["n"]]})
             lines.append(f"| {c} | {what}: {b} − {a} | {diff:+.3f} ± {se:.3f} | {'yes' if resolved else 'no'} | "
                          f"{need if need is not None else 'unknown (one pile each)'} (now {da['n']}, {db['n']}) |")
+    lines += ["", "| contact | variant | " + " | ".join(name for _, name in HOMOGENEITY) + " |",
+              "|---|---|" + "---|" * len(HOMOGENEITY)]
+    for c in contacts:
+        for v, g in result["groups"][c].items():
+            cells = []
+            for k, _ in HOMOGENEITY:
+                m = g.get(k)
+                cells.append(f"{m['mean']:.3f} ± {m['se']:.3f}" if m else "—")
+            lines.append(f"| {c} | {v} | " + " | ".join(cells) + " |")
     json.dump(result, open(os.path.join(out, "ensemble.json"), "w"), indent=1)
     open(os.path.join(out, "ensemble.md"), "w").write("\n".join(lines) + "\n")
     for line in lines:

@@ -1,0 +1,95 @@
+"""Homogeneity and fabric of a settled pile, from its last dumps (analyze.py calls it):
+
+- local void ratio: the pile cut into cells of 2 d1 x slot x 2 d1 (x, z); in each cell that
+  lies wholly inside the pile (its top 1.5 d2 below the free surface of its column, its
+  bottom above the base grains), e = (1 - phi) / phi with phi the volume of the grains whose
+  centres are in it over the cell's; the coefficient of variation of e over the cells;
+- contact forces between grains: the coefficient of variation of |f| / <f>, and the
+  exponential tail P(f / <f>) ~ exp(-beta f / <f>) fitted to the histogram above the mean
+  (least squares on the log of the counts);
+- fabric tensor F_ij = <n_i n_j> of the unit branch vectors of the grain-grain contacts, and
+  its anisotropy: the deviatoric invariant a = sqrt(3/2 F'_ij F'_ij) of its deviator F'
+  (0 for an isotropic fabric), the in-plane one 2 |((F_xx - F_zz)/2, F_xz)| / (F_xx + F_zz)
+  (the slot's walls thin out the contacts along y), and the angle of its major direction
+  from the vertical;
+  in the core (|x| < R/3, R the pile's half-width) and on the flanks (R/3 < |x| < 2R/3),
+  over the pile's lower two thirds.
+"""
+import math
+
+import numpy as np
+
+
+def void_ratio_cov(pile, z_base, surface, dr, t_slot, d2):
+    """CoV of the cells' void ratio, the number of cells and their mean void ratio."""
+    x = np.array([q["x"] for q in pile])
+    z = np.array([q["z"] for q in pile]) - z_base
+    vol = np.array([4 / 3 * math.pi * q["radius"] ** 3 for q in pile])
+    cells = []
+    for k, top in enumerate(surface):
+        for side in (-1, 1):
+            x0, x1 = sorted((side * k * dr, side * (k + 1) * dr))
+            z0 = 0.0
+            while z0 + dr <= top - 1.5 * d2:
+                sel = (x >= x0) & (x < x1) & (z >= z0) & (z < z0 + dr)
+                phi = vol[sel].sum() / (dr * t_slot * dr)
+                if phi > 0:
+                    cells.append((1 - phi) / phi)
+                z0 += dr
+    if len(cells) < 2:
+        return None, len(cells), None
+    e = np.array(cells)
+    return float(e.std(ddof=1) / e.mean()), len(cells), float(e.mean())
+
+
+def force_tail(mags):
+    """CoV of the contact forces and beta of the exponential tail above their mean."""
+    f = np.array(mags)
+    if len(f) < 20 or f.mean() <= 0:
+        return None, None
+    x = f / f.mean()
+    counts, edges = np.histogram(x[x > 1], bins=np.linspace(1, max(2.0, np.percentile(x, 99.5)), 12))
+    centres = 0.5 * (edges[1:] + edges[:-1])
+    keep = counts > 0
+    beta = -float(np.polyfit(centres[keep], np.log(counts[keep]), 1)[0]) if keep.sum() >= 3 else None
+    return float(x.std() / x.mean()), beta
+
+
+def fabric(contacts, base_ids, x_lo, x_hi, z_base, z_top):
+    """Anisotropy and major direction of the fabric of the grain-grain contacts whose midpoint
+    has x_lo <= |x| < x_hi and z_base <= z < z_top."""
+    F, n = np.zeros((3, 3)), 0
+    for c in contacts:
+        if int(c[0]) in base_ids or int(c[1]) in base_ids:
+            continue
+        xm, zm = 0.5 * (c[2] + c[5]), 0.5 * (c[4] + c[7])
+        if not (x_lo <= abs(xm) < x_hi and z_base <= zm < z_top):
+            continue
+        b = np.array([c[5] - c[2], c[6] - c[3], c[7] - c[4]])
+        length = np.linalg.norm(b)
+        if length == 0:
+            continue
+        b /= length
+        F += np.outer(b, b)
+        n += 1
+    if n < 10:
+        return {"contacts": n}
+    F /= n
+    dev = F - np.trace(F) / 3 * np.eye(3)
+    w, v = np.linalg.eigh(F)
+    major = v[:, -1]
+    # in the slot's plane (x, z): the walls a few grains apart thin out the y contacts
+    plane = 2 * math.hypot(0.5 * (F[0, 0] - F[2, 2]), F[0, 2]) / (F[0, 0] + F[2, 2])
+    return {"contacts": n, "anisotropy": float(math.sqrt(1.5 * (dev * dev).sum())), "anisotropy_xz": float(plane),
+            "major_from_vertical_deg": float(math.degrees(math.acos(min(1.0, abs(major[2]))))),
+            "F_xx": float(F[0, 0]), "F_yy": float(F[1, 1]), "F_zz": float(F[2, 2]), "F_xz": float(F[0, 2])}
+
+
+def measure(pile, contacts, base_ids, z_base, surface, extent, height, dr, t_slot, d2, mags):
+    cov_e, n_cells, e_mean = void_ratio_cov(pile, z_base, surface, dr, t_slot, d2)
+    cov_f, beta = force_tail(mags)
+    z_top = z_base + 2 / 3 * height
+    return {"void_ratio_cov": cov_e, "void_ratio_mean": e_mean, "void_ratio_cells": n_cells,
+            "contact_force_cov_norm": cov_f, "force_tail_beta": beta,
+            "fabric_core": fabric(contacts, base_ids, 0.0, extent / 3, z_base, z_top),
+            "fabric_flank": fabric(contacts, base_ids, extent / 3, 2 * extent / 3, z_base, z_top)}
