@@ -29,8 +29,8 @@ the floor's pressure probes (RESULTS_DIR/run/CFD/postProcessing/basePressure).
 Writes RESULTS_DIR/collapse.json, collapse.csv (the time series), deposit.csv (h(x) at the
 start and the end) and collapse.png.
 
---check: exit 1 unless no grain is lost and the column starts at rest (the mean kinetic
-energy of the first sample below 1e-3 of m g' d per grain).
+--check: exit 1 unless no grain is lost and the column is at rest when released (the mean
+kinetic energy of the prepared column's grains below 1e-3 of m g' d per grain).
 """
 import argparse
 import csv
@@ -153,7 +153,8 @@ summary = {
     "front_speed_last_10pc": late_speed,
     "front_speed_last_10pc_over_L0_per_t_inertial": (late_speed * t_in / L0) if late_speed is not None else None,
     "phi_interior_start": phi_first, "phi_interior_end": phi_last,
-    "pressure": pressure, "grains_lost": lost, "ke_first_over_mgd": ke0,
+    "pressure": pressure, "grains_lost": lost, "ke_first_sample_over_mgd": ke0,
+    "ke_at_release_over_mgd": col.get("ke_over_mgd_at_release"),
     "wall_s": json.load(open(os.path.join(out, "wall.json")))["wall_s"] if os.path.exists(os.path.join(out, "wall.json")) else None,
 }
 with open(os.path.join(out, "collapse.json"), "w") as f:
@@ -205,9 +206,11 @@ if args.check:
     bad = []
     if lost:
         bad.append("%d grains lost" % lost)
-    if ke0 is None or ke0 > 1e-3:
-        bad.append("the column does not start at rest (kinetic energy %.2g m g' d per grain)" % (ke0 or -1))
+    ke_release = col.get("ke_over_mgd_at_release")
+    if ke_release is None or ke_release > 1e-3:
+        bad.append("the column is not at rest when released (kinetic energy %s m g' d per grain in %s)"
+                   % ("%.2g" % ke_release if ke_release is not None else "unknown", P["column"]))
     if bad:
         print("CHECK FAILED (%s %s): %s" % (P["packing"], P["fluid"], "; ".join(bad)))
         sys.exit(1)
-    print("CHECK passed (%s %s): no grain lost, starts at rest" % (P["packing"], P["fluid"]))
+    print("CHECK passed (%s %s): no grain lost, at rest when released" % (P["packing"], P["fluid"]))

@@ -8,7 +8,7 @@ import math
 
 import numpy as np
 
-from grains import read_data, top_surface
+from grains import read_data, read_velocities, top_surface
 
 ap = argparse.ArgumentParser(description=__doc__)
 ap.add_argument("data")
@@ -35,7 +35,14 @@ for k in range(4):
     s = (x > 3 * a.d) & (x < a.L0 - 3 * a.d) & (z > lo) & (z < hi)
     slabs.append(float(vol[s].sum() / ((a.L0 - 6 * a.d) * a.T * (hi - lo))))
 phi_mean = float(vol.sum() / (a.L0 * a.T * H0))
+# at rest when released: the grains' mean kinetic energy over m g' d (g' the buoyant gravity
+# the column settled under)
+v = read_velocities(a.data)
+mass = a.rho_p * vol
+g_prep = a.g * (1 - a.rho_f / a.rho_p)
+ke = float((0.5 * mass * (v ** 2).sum(axis=1)).mean() / (a.rho_p * math.pi / 6 * a.d ** 3 * g_prep * a.d)) if len(v) == len(x) else None
 json.dump({"packing": a.packing, "N": int(len(x)), "phi0": phi0, "phi_slabs": slabs,
            "phi_whole_column": phi_mean, "H0": H0, "L0": a.L0, "aspect_ratio": H0 / a.L0,
            "P_prime": phi0 * (a.rho_p - a.rho_f) * a.g * H0, "x_max": float((x + r).max()),
+           "ke_over_mgd_at_release": ke,
            "prep_wall_s": a.wall}, __import__("sys").stdout, indent=1)

@@ -168,7 +168,7 @@ with open(os.path.join(args.results, "comparison.csv"), "w", newline="") as fh:
         w.writerow({k: ("%.4g" % v if isinstance(v, float) else ("" if v is None else v)) for k, v in row.items()})
 
 for row in rows:
-    print("granular_collapse: %-14s phi0 %.3f (Rondon %.2f)  run-out/L0 %.2f (Rondon %.2f)  t90/t_in %s  p peak/P' %s (Rondon %s)" % (
+    print("granular_collapse: %-14s phi0 %.3f (Rondon %.2f)  run-out/L_i %.2f (Rondon %.2f)  t90/t_in %s  p peak/P' %s (Rondon %s)" % (
         row["run"], row["phi0"], row["phi0_rondon"], row["runout_over_Li"], row["runout_over_Li_rondon"],
         "%.1f" % row["t90_over_t_inertial"] if row["t90_over_t_inertial"] is not None else "-",
         "%+.2f" % row["peak_over_P_prime"] if row["peak_over_P_prime"] is not None else "-",
@@ -228,6 +228,9 @@ if args.doc:
 
 if args.check:
     bad = []
+    if not any(("loose_" + f) in runs and ("dense_" + f) in runs for f in fluids if f != "dry"):
+        print("CHECK FAILED: no fluid run has both a loose and a dense column to compare (runs: %s)" % ", ".join(runs))
+        sys.exit(1)
     for f in fluids:
         lo, de = runs.get("loose_" + f), runs.get("dense_" + f)
         if not (lo and de) or f == "dry":

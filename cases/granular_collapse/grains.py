@@ -26,6 +26,22 @@ def read_data(path):
     return a[:, 0], a[:, 1], a[:, 2]
 
 
+def read_velocities(path):
+    """Translational velocities (vx, vy, vz) of the grains in a LIGGGHTS data file, by id
+    order of the Velocities section; an empty array if it has none."""
+    rows, section = [], False
+    for line in open(path):
+        s = line.split()
+        if line.startswith("Velocities"):
+            section = True
+            continue
+        if section and s and not s[0].isdigit():
+            break
+        if section and len(s) >= 4:
+            rows.append((float(s[1]), float(s[2]), float(s[3])))
+    return np.array(rows)
+
+
 def dumps(folder):
     """(time step, x, z, radius) of every grains_<step>.dump in folder, in time order."""
     files = glob.glob(folder + "/grains_*.dump")

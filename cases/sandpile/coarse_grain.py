@@ -15,8 +15,9 @@ contact dumps (the window analyze.py uses).
 Per width w (in mean grain diameters): the base stress profile sigma_zz(|x|) at one width
 above the base grains' tops and its dip ratio (centre over maximum, the same definition as
 analyze.py's strips), and the vertical force balance: at three heights in the pile the
-integral of sigma_zz over x times the thickness against the weight (less the fluid's force)
-of the grains whose centres lie above that height (the kernel smears the height by about w).
+integral of sigma_zz over x times the thickness against the load a field smoothed in z by
+the kernel carries there, sum_i W_i [Phi((z_i - z)/w) - Phi((z_base - z)/w)] (W_i a grain's
+weight less the fluid's force on it, Phi the normal distribution function).
 Writes RESULTS_DIR/VARIANT/coarse_grained.json, coarse_grained_w<w>.vtk (legacy VTK
 structured points: sigma_xx, sigma_zz, sigma_xz and the mean stress, for ParaView) and
 coarse_grained.png (the sigma_zz field for each width, and the base profiles).
@@ -132,14 +133,18 @@ def main():
         r = [(k + 0.5) * dr for k in range(nb)]
         folded = [float(prof[(abs(xs) >= k * dr) & (abs(xs) < (k + 1) * dr)].mean()) for k in range(nb)]
         smooth = [sum(folded[max(0, k - 1):k + 2]) / len(folded[max(0, k - 1):k + 2]) for k in range(nb)]
-        dip = (sum(folded[:2]) / 2) / max(smooth) if max(smooth) > 0 else float("nan")
+        dip = (sum(folded[:2]) / 2) / max(smooth[2:]) if max(smooth[2:]) > 0 else float("nan")
         # vertical force balance at three heights
         balance = []
         for frac in (0.25, 0.5, 0.75):
             z = z_base + frac * height
             k = int(np.argmin(abs(zs - z)))
             carried = float(np.trapz(grids["zz"][k], xs) * p["t_slot"])
-            above = sum((q["mass"] * 9.81 - fluid.get(int(q["id"]), 0.0)) for q in pile if q["z"] > zs[k])
+            # the load a smoothed field carries through z: each grain's weight (less the
+            # fluid's force) counted by the Gaussian's share of its path to the base above z
+            cdf = lambda u: 0.5 * (1 + math.erf(u / math.sqrt(2)))  # noqa: E731
+            above = sum((q["mass"] * 9.81 - fluid.get(int(q["id"]), 0.0)) *
+                        (cdf((q["z"] - zs[k]) / w) - cdf((z_base - zs[k]) / w)) for q in pile)
             balance.append({"height_fraction": frac, "z": float(zs[k]), "carried": carried, "weight_above": above,
                             "ratio": carried / above if above > 0 else None})
         out["widths"][str(wd)] = {"w": w, "dip_ratio": dip, "profile_r": r, "profile_sigma_zz": folded,

@@ -13,7 +13,8 @@
   (the slot's walls thin out the contacts along y), and the angle of its major direction
   from the vertical;
   in the core (|x| < R/3, R the pile's half-width) and on the flanks (R/3 < |x| < 2R/3),
-  over the pile's lower two thirds.
+  over the pile's lower two thirds, the left half mirrored onto the right (so that the
+  flanks' tilt F_xz adds up). The in-plane measure is half Rothenburg and Bathurst's a.
 """
 import math
 
@@ -66,6 +67,8 @@ def fabric(contacts, base_ids, x_lo, x_hi, z_base, z_top):
         if not (x_lo <= abs(xm) < x_hi and z_base <= zm < z_top):
             continue
         b = np.array([c[5] - c[2], c[6] - c[3], c[7] - c[4]])
+        if xm < 0:      # the left flank mirrored onto the right: their tilts add, not cancel
+            b[0] = -b[0]
         length = np.linalg.norm(b)
         if length == 0:
             continue

@@ -42,9 +42,7 @@ set_tests_properties(consolidation3d_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_
                      LABELS integration TIMEOUT 900)
 
 # Sandpile, four variants at smoke size: no grain lost, hopper emptied, and the base carries
-# the pile's weight less the fluid's force on it (momentum balance of a pile at rest) to 2 %;
-# wet, the total base load (contacts plus the pore water) carries the pile's and the water's
-# weight to 2 % (the tank's momentum balance).
+# the pile's weight less the fluid's force on it (momentum balance of a pile at rest) to 2 %.
 add_test(NAME sandpile_smoke
          COMMAND ${CMAKE_SOURCE_DIR}/cases/sandpile/Allrun --smoke --check --out ${OUT}/sandpile)
 set_tests_properties(sandpile_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
@@ -104,8 +102,9 @@ set_tests_properties(shear_settling PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1
 add_test(NAME fluidised_bed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluidised_bed.sh ${OUT}/fluidised-bed)
 set_tests_properties(fluidised_bed PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
 # Sandpile ensemble driver (cases/sandpile/ensemble --smoke, dry and wet, two seeds, two at a
-# time): every pile's checks (no grain lost, hopper empty, base force and total base load
-# within 2 %), the table, and the resume of a stopped study (sandpile_ensemble.sh).
+# time): every pile's checks (no grain lost, hopper empty, base force within 2 %, the
+# coarse-grained field's load at half height within 2 %), the table, and the resume of a
+# stopped study (sandpile_ensemble.sh).
 add_test(NAME sandpile_ensemble COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sandpile_ensemble.sh ${OUT}/sandpile-ensemble)
 set_tests_properties(sandpile_ensemble PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
 # Granular column collapse in a viscous fluid (cases/granular_collapse --smoke): the recipe

@@ -30,8 +30,12 @@ def need(cond, what):
     global ok
     print(("ok   " if cond else "FAIL ") + what)
     ok = ok and cond
+phi = {}
 for packing, target in (("loose", 0.55), ("dense", 0.60)):
     c = json.load(open("%s/%s/column.json" % (sys.argv[1], packing)))
+    phi[packing] = c["phi0"]
     need(abs(c["phi0"] - target) <= 0.02, "the %s column's volume fraction %.3f is the experiment's %.2f within 0.02" % (packing, c["phi0"], target))
+# the two states must straddle the critical fraction as the experiment's do (0.05 apart)
+need(phi["dense"] - phi["loose"] >= 0.04, "dense minus loose volume fraction %.3f (at least 0.04)" % (phi["dense"] - phi["loose"]))
 sys.exit(0 if ok else 1)
 PY
