@@ -143,13 +143,14 @@ g_eff = g * (1 - P["rho_f"] / P["rho_p"]) if wet else g
 m_grain = P["rho_p"] * math.pi / 6 * d ** 3
 ke0 = g_rows[0]["ke_per_grain"] / (m_grain * g_eff * d) if g_rows else None
 
+t90 = time_to(0.9)
 summary = {
     "packing": P["packing"], "fluid": P["fluid"], "N": P["N"], "phi0": phi0, "H0": H0, "L0": L0,
     "aspect_ratio": H0 / L0, "P_prime_Pa": Pp, "t_inertial": t_in, "t_end": float(ts[-1]),
     "front_start": Li, "front_final": Lf, "runout": runout, "runout_over_Li": runout / Li,
     "height_final": float(series[-1]["height"]), "height_final_over_H0": float(series[-1]["height"] / H0),
-    "t50": time_to(0.5), "t90": time_to(0.9),
-    "t90_over_t_inertial": (time_to(0.9) / t_in) if time_to(0.9) is not None else None,
+    "t50": time_to(0.5), "t90": t90,
+    "t90_over_t_inertial": t90 / t_in if t90 is not None else None,
     "front_speed_last_10pc": late_speed,
     "front_speed_last_10pc_over_L0_per_t_inertial": (late_speed * t_in / L0) if late_speed is not None else None,
     "phi_interior_start": phi_first, "phi_interior_end": phi_last,

@@ -41,6 +41,7 @@ RONDON = {
     "t90_s": {"loose": 1.2, "dense": 5.0},
     "peak_over_P_prime": {"loose": 0.37, "dense": -0.34},
     "dense_plateau_over_P_prime": -0.14,
+    "final_length_dense_over_loose": 0.57,
     "phi0": {"loose": 0.55, "dense": 0.60},
 }
 
@@ -120,10 +121,12 @@ for f in fluids:
                      "Pi_D": comparison["groups"]["%s_%s" % (c["packing"], f)].get("Pi_D")})
     if lo and de:
         comparison["pairs"][f] = {
-            "runout_dense_over_loose": ratio(de["runout"], lo["runout"]), "runout_dense_over_loose_rondon": 0.70 / 2.07,
+            "runout_dense_over_loose": ratio(de["runout"], lo["runout"]), "runout_dense_over_loose_rondon":
+                RONDON["runout_over_Li"]["dense"] / RONDON["runout_over_Li"]["loose"],
             "final_length_dense_over_loose": ratio(de["front_final"], lo["front_final"]),
-            "final_length_dense_over_loose_rondon": 0.57,
-            "t90_dense_over_loose": ratio(de["t90"], lo["t90"]), "t90_dense_over_loose_rondon": 5.0 / 1.2,
+            "final_length_dense_over_loose_rondon": RONDON["final_length_dense_over_loose"],
+            "t90_dense_over_loose": ratio(de["t90"], lo["t90"]), "t90_dense_over_loose_rondon":
+                RONDON["t90_s"]["dense"] / RONDON["t90_s"]["loose"],
             "final_height_dense_over_loose": ratio(de["height_final"], lo["height_final"]),
         }
 
@@ -174,9 +177,10 @@ for row in rows:
         "%+.2f" % row["peak_over_P_prime"] if row["peak_over_P_prime"] is not None else "-",
         "%+.2f" % row["peak_over_P_prime_rondon"] if row["peak_over_P_prime_rondon"] is not None else "-"))
 for f, pr in comparison["pairs"].items():
-    print("granular_collapse: %s: run-out dense/loose %s (Rondon 0.34), final length %s (0.57), t90 %s (4.2)" % (
-        f, *("%.2f" % pr[k] if pr[k] is not None else "-" for k in
-             ("runout_dense_over_loose", "final_length_dense_over_loose", "t90_dense_over_loose"))))
+    print("granular_collapse: %s: " % f + ", ".join(
+        "%s %s (Rondon %.2f)" % (name, "%.2f" % pr[k] if pr[k] is not None else "-", pr[k + "_rondon"])
+        for name, k in (("run-out dense/loose", "runout_dense_over_loose"),
+                        ("final length", "final_length_dense_over_loose"), ("t90", "t90_dense_over_loose"))))
 
 # --- figure: fronts and base pressures in the column's units ------------------------------
 plt = plotting.pyplot()

@@ -7,39 +7,35 @@ import re
 import numpy as np
 
 
+def section_rows(path, name, columns):
+    """The rows of the named section of a LIGGGHTS data file (Atoms, Velocities), each the
+    listed columns as floats, in the file's order (the same grain order in every section)."""
+    rows, inside = [], False
+    for line in open(path):
+        s = line.split()
+        if not inside:
+            inside = line.startswith(name)
+            continue
+        if s and not s[0].isdigit():
+            break
+        if len(s) > max(columns):
+            rows.append([float(s[k]) for k in columns])
+    return np.array(rows)
+
+
 def read_data(path):
     """Diameters and x, z of the grains in a LIGGGHTS data file (atom_style granular:
     id type diameter density x y z)."""
-    rows, atoms = [], False
-    for line in open(path):
-        s = line.split()
-        if line.startswith("Atoms"):
-            atoms = True
-            continue
-        if atoms and line.startswith(("Velocities", "Bonds")):
-            break
-        if atoms and len(s) >= 7:
-            rows.append((float(s[2]), float(s[4]), float(s[6])))
-    if not rows:
+    a = section_rows(path, "Atoms", (2, 4, 6))
+    if not len(a):
         raise SystemExit("%s: no Atoms section with grains" % path)
-    a = np.array(rows)
     return a[:, 0], a[:, 1], a[:, 2]
 
 
 def read_velocities(path):
-    """Translational velocities (vx, vy, vz) of the grains in a LIGGGHTS data file, by id
-    order of the Velocities section; an empty array if it has none."""
-    rows, section = [], False
-    for line in open(path):
-        s = line.split()
-        if line.startswith("Velocities"):
-            section = True
-            continue
-        if section and s and not s[0].isdigit():
-            break
-        if section and len(s) >= 4:
-            rows.append((float(s[1]), float(s[2]), float(s[3])))
-    return np.array(rows)
+    """Translational velocities (vx, vy, vz) of the grains in a LIGGGHTS data file (an
+    empty array if it has no Velocities section)."""
+    return section_rows(path, "Velocities", (1, 2, 3))
 
 
 def dumps(folder):

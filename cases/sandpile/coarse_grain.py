@@ -38,6 +38,10 @@ import plotting  # noqa: E402
 from analyze import read_contacts, read_grains, step_of  # noqa: E402
 
 
+def normal_cdf(u):
+    return 0.5 * (1 + math.erf(u / math.sqrt(2)))
+
+
 def gaussian_filter(a, sigma_cells, axis):
     half = int(math.ceil(3 * sigma_cells))
     k = np.exp(-0.5 * (np.arange(-half, half + 1) / sigma_cells) ** 2)
@@ -142,9 +146,8 @@ def main():
             carried = float(np.trapz(grids["zz"][k], xs) * p["t_slot"])
             # the load a smoothed field carries through z: each grain's weight (less the
             # fluid's force) counted by the Gaussian's share of its path to the base above z
-            cdf = lambda u: 0.5 * (1 + math.erf(u / math.sqrt(2)))  # noqa: E731
             above = sum((q["mass"] * 9.81 - fluid.get(int(q["id"]), 0.0)) *
-                        (cdf((q["z"] - zs[k]) / w) - cdf((z_base - zs[k]) / w)) for q in pile)
+                        (normal_cdf((q["z"] - zs[k]) / w) - normal_cdf((z_base - zs[k]) / w)) for q in pile)
             balance.append({"height_fraction": frac, "z": float(zs[k]), "carried": carried, "weight_above": above,
                             "ratio": carried / above if above > 0 else None})
         out["widths"][str(wd)] = {"w": w, "dip_ratio": dip, "profile_r": r, "profile_sigma_zz": folded,

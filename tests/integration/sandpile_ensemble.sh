@@ -12,17 +12,15 @@ out=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$out"; mkdir -p "$out"
 ens="$root/cases/sandpile/ensemble"
-refused() {   # refused EXPECTED ARGS...: exit 2 with EXPECTED, nothing made
-  local expect=$1 err rc=0; shift
-  err=$("$ens" "$@" 2>&1 >/dev/null) || rc=$?
-  [ "$rc" = 2 ] && [[ "$err" == *"$expect"* ]] && [ ! -e "$out/bad" ] \
-    || { echo "FAIL: ensemble $*: exit $rc, '$err' (expected exit 2 and '$expect')"; exit 1; }
-  echo "ok   refused: ensemble $* -> $err"
-}
-refused "--out DIR is required" --smoke
-refused "--variants 'dry,moist': expected dry, dry-rolling, wet or wet-rolling" --variants dry,moist --out "$out/bad"
-refused "--seeds '0': expected a whole number >= 1" --seeds 0 --out "$out/bad"
-refused "--contacts 'linear': expected hooke, hertz or hooke,hertz" --contacts linear --out "$out/bad"
+source "$root/tests/integration/refused.sh"
+allrun=$ens
+err=$("$ens" --smoke 2>&1 >/dev/null) && rc=0 || rc=$?
+[ "$rc" = 2 ] && [[ "$err" == *"--out DIR is required"* ]] \
+  || { echo "FAIL: ensemble --smoke: exit $rc, '$err' (expected exit 2 and '--out DIR is required')"; exit 1; }
+echo "ok   refused: ensemble --smoke -> $err"
+bad "--variants 'dry,moist': expected dry, dry-rolling, wet or wet-rolling" --variants dry,moist
+bad "--seeds '0': expected a whole number >= 1" --seeds 0
+bad "--contacts 'linear': expected hooke, hertz or hooke,hertz" --contacts linear
 args=(--smoke --variants dry,wet --seeds 2 --jobs 2 --check --out "$out/study")
 "$ens" "${args[@]}"
 /usr/bin/python3 - "$out/study" <<'PY'
