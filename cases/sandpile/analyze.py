@@ -14,11 +14,12 @@ base, its hydrostatic part rho_f g depth stated apart and its excess from the CF
 each base cell, folded like the strips; integrated over the base for the force).
 Checks: integral of sigma over the base = weight of the grains less the fluid's force on
 them (buoyancy and any drag of water still moving), within 2 % (the pile is at rest, so
-this is its momentum balance); no grain lost. Reported, not asserted: wet, the total base
-load (contacts, plus the water's pressure on the floor, less the water's force on the glued
-base grains) against the pile's weight plus the water's, with and without the hydrostatic
-part (the tank's momentum balance; without it, it is off at smoke size: see
-docs/validation/sandpile.md). The buoyant weight alone is reported too.
+this is its momentum balance); no grain lost; wet, the total base load (contacts, plus the
+water's pressure on the floor, less the water's force on the glued base grains) against the
+pile's weight plus the water's, without the hydrostatic part (which is 10-20 times the
+pile's weight and would hide the rest), within 2 % (the tank's momentum balance at rest;
+water still moving adds its dynamic head, docs/validation/sandpile.md). The ratio with the
+hydrostatic part and the buoyant weight alone are reported too.
 Homogeneity and fabric (fabric.py): the local void ratio's CoV, the contact forces' CoV and
 exponential tail, the fabric tensor's anisotropy in the core and on the flanks.
 Writes RESULTS_DIR/VARIANT/{profile.csv, summary.json, force_chains.png}.
@@ -226,7 +227,7 @@ def main():
                         "total_without_hydrostatic": load - water["hydrostatic_force"],
                         "pile_weight_plus_water_weight_less_hydrostatic": gravity + water["water_weight"] - water["hydrostatic_force"]})
         # the same balance without the hydrostatic part, which is 10-20 times the pile's weight
-        # and so hides errors of the rest (reported, not asserted: see docs/validation/sandpile.md)
+        # and so hides errors of the rest (--check holds this one)
         summary["base_load_less_hydrostatic_over_weights_less_hydrostatic"] = (
             summary["total_without_hydrostatic"] / summary["pile_weight_plus_water_weight_less_hydrostatic"])
     else:
@@ -275,6 +276,12 @@ def main():
             fails.append(f"base force / (weight - fluid force) = {total/supported:.4f}, not within 2 %")
         if in_hopper:
             fails.append(f"{in_hopper} grains still in the hopper")
+        # the tank at rest: contacts + the water's pressure on the floor carry the pile and
+        # the water (without the hydrostatic part, which would hide the rest's error)
+        tank = summary.get("base_load_less_hydrostatic_over_weights_less_hydrostatic")
+        if tank is not None and abs(tank - 1) > 0.02:
+            fails.append(f"total base load less hydrostatic / (buoyant weight) = {tank:.4f}, not within 2 % "
+                         "(is the water still moving? see docs/validation/sandpile.md, The water at rest)")
         if fails:
             sys.exit(f"FAIL {a.variant}: " + "; ".join(fails))
 

@@ -2,11 +2,11 @@
 # Sandpile ensemble driver (cases/sandpile/ensemble) at smoke size: two variants (dry, wet)
 # x two seeds, two piles at a time. Asserted from the piles' summaries: no grain lost, the
 # hopper empty, the base force carries the weight less the fluid's force (2 %: the pile at
-# rest), the coarse-grained stress field carries the load at half the height (2 %); the
-# table has both variants with their
-# standard errors. Then the resume: the same command again runs nothing; with one pile's
-# summary removed (a pile stopped mid-run) it runs that pile only. Bad options are refused
-# before anything is made.
+# rest); wet, the total base load (contacts + pore water) carries the pile's and the water's
+# weight (2 %: the tank at rest); the coarse-grained stress field carries the load at half
+# the height (2 %); the table has both variants with their standard errors. Then the
+# resume: the same command again runs nothing; with one pile's summary removed (a pile
+# stopped mid-run) it runs that pile only. Bad options are refused before anything is made.
 set -euo pipefail
 out=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -37,6 +37,12 @@ for p in piles:
     need(p["grains_lost"] == 0 and p["grains_left_in_hopper"] == 0, name + ": no grain lost, the hopper empty")
     need(abs(p["base_force_over_weight_less_fluid_force"] - 1) <= 0.02,
          name + ": base force / (weight - fluid force) = %.4f" % p["base_force_over_weight_less_fluid_force"])
+    if p["wet"]:
+        # the tank at rest: contacts + the water's pressure on the floor (less its hydrostatic
+        # part) carry the grains' buoyant weight; 2 % is the dynamic head of the water still
+        # moving at 1 s (about 1 Pa against 48 Pa); a jet through the surface gave +28 %
+        tank = p["base_load_less_hydrostatic_over_weights_less_hydrostatic"]
+        need(abs(tank - 1) <= 0.02, name + ": total base load less hydrostatic / buoyant weight = %.4f" % tank)
     # static equilibrium: the coarse-grained field at half the height carries the load a field
     # smoothed by its kernel (w = 0.5 d) carries there; 2 % for the grid (w/4, bilinear) and
     # the 5-point rule along each branch
