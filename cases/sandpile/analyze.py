@@ -4,8 +4,9 @@
     analyze.py RESULTS_DIR VARIANT [--check]
 
 Base stress: the vertical contact forces that grains exert on the glued base grains,
-binned by distance r = |x| from the hopper axis (both sides folded) in strips of 2 d1,
-divided by the strip area 2 dr t_slot, averaged over the last `--samples` dumps (the
+binned by distance r from the hopper axis in rings of 2 d1 (geometry.py: in the slot
+r = |x|, both sides folded, a ring's area 2 dr t_slot; in 3D r = sqrt(x^2 + y^2), an
+annulus), divided by the ring's area, averaged over the last `--samples` dumps (the
 settled window). Dip ratio = sigma at the centre (two innermost strips) / maximum of the
 profile smoothed over three strips. Pile height = top grain above the base; angle of
 repose = slope of the free surface between 20 % and 80 % of the pile's half-width.
@@ -38,6 +39,7 @@ import plotting  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fabric  # noqa: E402
+import geometry  # noqa: E402
 
 
 def step_of(path):
@@ -78,7 +80,7 @@ def total_stress(vdir, p, sampled, grains, n):
     cfd = os.path.join(vdir, "run", "CFD")
     times = [step_of(f) * p["dt_dem"] for f in sampled]
     rho_f, g = p["rho_f"], 9.81
-    area = 2 * p["X"] * p["t_slot"]
+    area = geometry.of(p).floor_area()
     excess = sum(r[1] for r in sample_rows(function_object(cfd, "baseExcessPressure", "surfaceFieldValue.dat"), times)) / n
     probes = [r[1:] for r in sample_rows(function_object(cfd, "basePressure", "p"), times)]
     excess_cells = [rho_f * sum(col) / n for col in zip(*probes)]
@@ -105,7 +107,7 @@ def main():
     a = ap.parse_args()
     vdir = os.path.join(a.results, a.variant)
     p = json.load(open(os.path.join(vdir, "parameters.json")))
-    g, t_slot = 9.81, p["t_slot"]
+    g, geom = 9.81, geometry.of(p)
 
     grain_files = sorted(glob.glob(os.path.join(vdir, "grains.*.dump")), key=step_of)
     contact_files = sorted(glob.glob(os.path.join(vdir, "contacts.*.local")), key=step_of)
@@ -139,15 +141,22 @@ def main():
             i1, i2 = int(c[0]), int(c[1])
             if (i1 in base_ids) == (i2 in base_ids):
                 continue
-            xb = c[2] if i1 in base_ids else c[5]
+            xb, yb = (c[2], c[3]) if i1 in base_ids else (c[5], c[6])
             fz = abs(c[10])
             total += fz / len(window)
-            k = min(int(abs(xb) / dr), nbins - 1)
-            sigma[k] += fz / (2 * dr * t_slot) / len(window)
+            k = int(geom.radius(xb, yb) / dr)
+            if k < nbins:      # (3D: the square floor's corners lie beyond the round base)
+                sigma[k] += fz / geom.ring_area(k, dr) / len(window)
     r = [(k + 0.5) * dr for k in range(nbins)]
+    # how much of the base force the profile holds (3D: the square floor's corners are off
+    # the round base) and how far the pile's centre of mass lies from the hopper's axis
+    in_profile = sum(sk * geom.ring_area(k, dr) for k, sk in enumerate(sigma)) / total if total > 0 else float("nan")
+    mass = sum(q["mass"] for q in pile)
+    centroid_offset = geom.radius(sum(q["mass"] * q["x"] for q in pile) / mass,
+                                  sum(q["mass"] * q["y"] for q in pile) / mass) if mass > 0 else float("nan")
 
     # free surface: highest grain top in columns of width dr; pile extent where above 1 d
-    cols = [max([q["z"] + q["radius"] - z_base for q in pile if k * dr <= abs(q["x"]) < (k + 1) * dr] or [0.0])
+    cols = [max([q["z"] + q["radius"] - z_base for q in pile if k * dr <= geom.radius(q["x"], q["y"]) < (k + 1) * dr] or [0.0])
             for k in range(nbins)]
     height = max(cols)
     extent = max((r[k] for k in range(nbins) if cols[k] > p["d2"]), default=0.0)
@@ -193,7 +202,7 @@ def main():
     else:
         pore_excess = [0.0] * nbins
     hydro = water["hydrostatic_pressure"] if water else 0.0
-    homogeneity = fabric.measure(pile, window[-1], base_ids, z_base, cols, extent, height, dr, t_slot, p["d2"], mags)
+    homogeneity = fabric.measure(pile, window[-1], base_ids, z_base, cols, extent, height, dr, geom, p["d2"], mags)
 
     with open(os.path.join(vdir, "profile.csv"), "w") as f:
         f.write("variant,r,sigma_zz,pore_excess,pore_hydrostatic,sigma_total\n")
@@ -205,7 +214,8 @@ def main():
         "grains_left_in_hopper": in_hopper,
         "pile_height": height, "pile_half_width": extent, "angle_of_repose_deg": repose,
         "sigma_centre": s_centre, "sigma_max_smoothed": smax, "r_of_sigma_max": r_peak, "dip_ratio": dip,
-        "base_force_total": total, "grain_weight" + ("_buoyant" if p["wet"] else ""): weight,
+        "base_force_total": total, "base_force_in_profile": in_profile, "pile_centroid_off_axis": centroid_offset,
+        "grain_weight" + ("_buoyant" if p["wet"] else ""): weight,
         "base_force_over_weight": total / weight,
         "fluid_force_on_pile_z": fluid_z, "weight_less_fluid_force": supported,
         "base_force_over_weight_less_fluid_force": total / supported,

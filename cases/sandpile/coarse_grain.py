@@ -97,6 +97,10 @@ def main():
     a = ap.parse_args()
     vdir = os.path.join(a.results, a.variant)
     p = json.load(open(os.path.join(vdir, "parameters.json")))
+    if p.get("geometry", "slot") != "slot":
+        # the kernel lies in the slot's plane; the 3D pile's stress is read on its base
+        print(f"sandpile {a.variant} coarse-grained: not done for the {p['geometry']} geometry (slot piles only)")
+        return
     s = json.load(open(os.path.join(vdir, "summary.json")))
     d = 0.5 * (p["d1"] + p["d2"])
     widths = [float(x) for x in a.widths.split(",")]

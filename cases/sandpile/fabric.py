@@ -1,6 +1,7 @@
 """Homogeneity and fabric of a settled pile, from its last dumps (analyze.py calls it):
 
-- local void ratio: the pile cut into cells of 2 d1 x slot x 2 d1 (x, z); in each cell that
+- local void ratio: the pile cut into cells of 2 d1 x slot x 2 d1 (x, z) (3D: annuli 2 d1
+  wide and 2 d1 high, geometry.py); in each cell that
   lies wholly inside the pile (its top 1.5 d2 below the free surface of its column, its
   bottom above the base grains), e = (1 - phi) / phi with phi the volume of the grains whose
   centres are in it over the cell's; the coefficient of variation of e over the cells;
@@ -12,28 +13,34 @@
   (0 for an isotropic fabric), the in-plane one 2 |((F_xx - F_zz)/2, F_xz)| / (F_xx + F_zz)
   (the slot's walls thin out the contacts along y), and the angle of its major direction
   from the vertical;
-  in the core (|x| < R/3, R the pile's half-width) and on the flanks (R/3 < |x| < 2R/3),
-  over the pile's lower two thirds, the left half mirrored onto the right (so that the
-  flanks' tilt F_xz adds up). The in-plane measure is half Rothenburg and Bathurst's a.
+  in the core (r < R/3, R the pile's half-width) and on the flanks (R/3 < r < 2R/3), over
+  the pile's lower two thirds, each branch in the frame (outward, across, up) of its
+  contact (the slot's left half mirrored onto the right; in 3D the radial frame), so that
+  the flanks' tilt F_xz adds up ("x" is then outward, the in-plane measure the r-z
+  plane's). The in-plane measure is half Rothenburg and Bathurst's a.
 """
 import math
 
 import numpy as np
 
 
-def void_ratio_cov(pile, z_base, surface, dr, t_slot, d2):
+def void_ratio_cov(pile, z_base, surface, dr, geom, d2):
     """CoV of the cells' void ratio, the number of cells and their mean void ratio."""
     x = np.array([q["x"] for q in pile])
+    r = np.array([geom.radius(q["x"], q["y"]) for q in pile])
     z = np.array([q["z"] for q in pile]) - z_base
     vol = np.array([4 / 3 * math.pi * q["radius"] ** 3 for q in pile])
+    # the slot's columns k on both sides apart (a cell each), 3D's annulus k whole
+    sides = (-1, 1) if geom.name == "slot" else (0,)
     cells = []
     for k, top in enumerate(surface):
-        for side in (-1, 1):
-            x0, x1 = sorted((side * k * dr, side * (k + 1) * dr))
+        ring = (r >= k * dr) & (r < (k + 1) * dr)
+        for side in sides:
+            column = ring & (x * side >= 0) if side else ring
+            volume = geom.ring_area(k, dr) * dr / len(sides)
             z0 = 0.0
             while z0 + dr <= top - 1.5 * d2:
-                sel = (x >= x0) & (x < x1) & (z >= z0) & (z < z0 + dr)
-                phi = vol[sel].sum() / (dr * t_slot * dr)
+                phi = vol[column & (z >= z0) & (z < z0 + dr)].sum() / volume
                 if phi > 0:
                     cells.append((1 - phi) / phi)
                 z0 += dr
@@ -56,19 +63,19 @@ def force_tail(mags):
     return float(x.std() / x.mean()), beta
 
 
-def fabric(contacts, base_ids, x_lo, x_hi, z_base, z_top):
+def fabric(contacts, base_ids, geom, x_lo, x_hi, z_base, z_top):
     """Anisotropy and major direction of the fabric of the grain-grain contacts whose midpoint
-    has x_lo <= |x| < x_hi and z_base <= z < z_top."""
+    has x_lo <= r < x_hi and z_base <= z < z_top."""
     F, n = np.zeros((3, 3)), 0
     for c in contacts:
         if int(c[0]) in base_ids or int(c[1]) in base_ids:
             continue
-        xm, zm = 0.5 * (c[2] + c[5]), 0.5 * (c[4] + c[7])
-        if not (x_lo <= abs(xm) < x_hi and z_base <= zm < z_top):
+        xm, ym, zm = 0.5 * (c[2] + c[5]), 0.5 * (c[3] + c[6]), 0.5 * (c[4] + c[7])
+        if not (x_lo <= geom.radius(xm, ym) < x_hi and z_base <= zm < z_top):
             continue
-        b = np.array([c[5] - c[2], c[6] - c[3], c[7] - c[4]])
-        if xm < 0:      # the left flank mirrored onto the right: their tilts add, not cancel
-            b[0] = -b[0]
+        bx, by = c[5] - c[2], c[6] - c[3]
+        out, across = geom.frame(xm, ym)      # the flanks' tilts add, not cancel
+        b = np.array([bx * out[0] + by * out[1], bx * across[0] + by * across[1], c[7] - c[4]])
         length = np.linalg.norm(b)
         if length == 0:
             continue
@@ -88,11 +95,11 @@ def fabric(contacts, base_ids, x_lo, x_hi, z_base, z_top):
             "F_xx": float(F[0, 0]), "F_yy": float(F[1, 1]), "F_zz": float(F[2, 2]), "F_xz": float(F[0, 2])}
 
 
-def measure(pile, contacts, base_ids, z_base, surface, extent, height, dr, t_slot, d2, mags):
-    cov_e, n_cells, e_mean = void_ratio_cov(pile, z_base, surface, dr, t_slot, d2)
+def measure(pile, contacts, base_ids, z_base, surface, extent, height, dr, geom, d2, mags):
+    cov_e, n_cells, e_mean = void_ratio_cov(pile, z_base, surface, dr, geom, d2)
     cov_f, beta = force_tail(mags)
     z_top = z_base + 2 / 3 * height
     return {"void_ratio_cov": cov_e, "void_ratio_mean": e_mean, "void_ratio_cells": n_cells,
             "contact_force_cov_norm": cov_f, "force_tail_beta": beta,
-            "fabric_core": fabric(contacts, base_ids, 0.0, extent / 3, z_base, z_top),
-            "fabric_flank": fabric(contacts, base_ids, extent / 3, 2 * extent / 3, z_base, z_top)}
+            "fabric_core": fabric(contacts, base_ids, geom, 0.0, extent / 3, z_base, z_top),
+            "fabric_flank": fabric(contacts, base_ids, geom, extent / 3, 2 * extent / 3, z_base, z_top)}

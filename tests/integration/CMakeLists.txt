@@ -102,9 +102,13 @@ set_tests_properties(shear_settling PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1
 add_test(NAME fluidised_bed COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/fluidised_bed.sh ${OUT}/fluidised-bed)
 set_tests_properties(fluidised_bed PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
 # Sandpile ensemble driver (cases/sandpile/ensemble --smoke, dry and wet, two seeds, two at a
-# time): every pile's checks (no grain lost, hopper empty, base force within 2 %, the
-# coarse-grained field's load at half height within 2 %), the table, and the resume of a
-# stopped study (sandpile_ensemble.sh).
+# time): every pile's checks (no grain lost, hopper empty, base force within 2 %, wet: the
+# total base load within 2 %, the coarse-grained field's load at half height within 2 %),
+# the table, and the resume of a stopped study (sandpile_ensemble.sh).
+# The 3D sandpile (Allrun --3d --smoke): the checks of the slot's piles, the radial profile's
+# share of the base force and the pile's centre on the axis (sandpile_3d.sh).
+add_test(NAME sandpile_3d COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sandpile_3d.sh ${OUT}/sandpile-3d)
+set_tests_properties(sandpile_3d PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
 add_test(NAME sandpile_ensemble COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sandpile_ensemble.sh ${OUT}/sandpile-ensemble)
 set_tests_properties(sandpile_ensemble PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 600)
 # Granular column collapse in a viscous fluid (cases/granular_collapse --smoke): the recipe
