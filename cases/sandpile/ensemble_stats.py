@@ -11,7 +11,10 @@ standard error sqrt(se_a^2 + se_b^2), whether it is resolved (|difference| >= 2 
 errors), and the piles per variant that would resolve a difference of 0.05 at two standard
 errors with the scatter measured so far: n = (sd_a^2 + sd_b^2) / 0.025^2), OUT_DIR/ensemble.md
 (the same as tables, with the homogeneity and fabric measures of fabric.py per variant) and
-OUT_DIR/dip_ratio.png (every pile, and mean +- standard error).
+OUT_DIR/dip_ratio.png (every pile, and mean +- standard error) and OUT_DIR/profiles.png
+(each variant's base stress profile averaged over its piles, +- standard error: the
+effective stress, and for wet piles the total less its hydrostatic part, which the legend
+states; each pile's profile.csv beside its summary).
 """
 import csv
 import json
@@ -117,6 +120,45 @@ def main():
         ax.set_title(f"{len(piles)} piles: each pile (grey), mean ± standard error (black)", fontsize=9)
         fig.tight_layout()
         plotting.save(fig, os.path.join(out, "dip_ratio.png"), dpi=120)
+        mean_profiles(paths, piles, out, plt)
+
+
+def mean_profiles(paths, piles, out, plt):
+    """Each contact law and variant's base stress profile, the mean over its piles with its
+    standard error; effective (the contacts) and, wet, total less hydrostatic."""
+    groups = {}
+    for path, e in zip(paths, piles):
+        rows = list(csv.DictReader(open(os.path.join(os.path.dirname(path), "profile.csv"))))
+        groups.setdefault((e["contact"], e["variant"]), []).append(rows)
+    fig, ax = plt.subplots(figsize=(7.5, 4.2))
+    colours = {"dry": "tab:brown", "dry-rolling": "tab:orange", "wet": "tab:blue", "wet-rolling": "tab:cyan"}
+    for (c, v), members in sorted(groups.items()):
+        n = min(len(m) for m in members)
+        r = [1e3 * float(members[0][k]["r"]) for k in range(n)]
+        kinds = [("sigma_zz", "effective", "-")]
+        if v.startswith("wet"):
+            kinds.append(("total_less_hydrostatic", "total less hydrostatic", "--"))
+        for key, name, style in kinds:
+            mean, se = [], []
+            for k in range(n):
+                vals = [float(m[k]["sigma_zz"]) + (float(m[k]["pore_excess"]) if key != "sigma_zz" else 0.0)
+                        for m in members]
+                st = stats(vals)
+                mean.append(st["mean"])
+                se.append(st["se"] if math.isfinite(st["se"]) else 0.0)
+            label = f"{v} ({c}), {name}, {len(members)} piles"
+            if key != "sigma_zz":
+                label += f" (+ {float(members[0][0]['pore_hydrostatic']):.0f} Pa hydrostatic)"
+            ax.plot(r, mean, style, color=colours.get(v, "k"), label=label, lw=1.4)
+            ax.fill_between(r, [a - b for a, b in zip(mean, se)], [a + b for a, b in zip(mean, se)],
+                            color=colours.get(v, "k"), alpha=0.15, lw=0)
+    ax.set_xlabel("distance from the pile axis r [mm]")
+    ax.set_ylabel("vertical stress on the base [Pa]")
+    ax.set_title("Base stress per variant: mean over the piles ± standard error", fontsize=9)
+    ax.legend(fontsize=7)
+    ax.grid(alpha=0.3)
+    fig.tight_layout()
+    plotting.save(fig, os.path.join(out, "profiles.png"), dpi=120)
 
 
 if __name__ == "__main__":
