@@ -168,11 +168,12 @@ def main():
         repose = math.degrees(math.atan(-slope))
     else:
         repose = float("nan")
-    # Centre: the mean of the two innermost strips (r < 4 d1); maximum: of the profile
+    # Centre: the two innermost strips (r < 4 d1), their force over their area; maximum: of the profile
     # smoothed over three strips (one strip holds a few base grains only, so it is noisy),
     # outside the two centre strips.
     smooth = [sum(sigma[max(0, k - 1):k + 2]) / len(sigma[max(0, k - 1):k + 2]) for k in range(nbins)]
-    s_centre = sum(sigma[:2]) / 2
+    s_centre = (sigma[0] * geom.ring_area(0, dr) + sigma[1] * geom.ring_area(1, dr)) / (
+        geom.ring_area(0, dr) + geom.ring_area(1, dr))     # the two rings' force over their area
     smax = max(smooth[2:])        # off the centre strips: a pile without a dip reads above 1
     dip = s_centre / smax if smax > 0 else float("nan")
     r_peak = r[2 + smooth[2:].index(smax)]
@@ -192,12 +193,15 @@ def main():
     if water:
         nx = len(water["excess_pressure_cells"])
         h = 2 * p["X"] / nx
-        xc = [-p["X"] + (k + 0.5) * h for k in range(nx)]
+        # the probes' distances from the axis (Allrun: the slot's mid-plane; in 3D the row of
+        # cells along x whose centres lie nearest y = 0)
+        y_probe = h / 2 if geom.name == "cone" and nx % 2 == 0 else 0.0
+        rc = [geom.radius(-p["X"] + (k + 0.5) * h, y_probe) for k in range(nx)]
         pore_excess = []
         for rk in r:
-            vals = [water["excess_pressure_cells"][k] for k in range(nx) if abs(abs(xc[k]) - rk) < 0.5 * h]
+            vals = [water["excess_pressure_cells"][k] for k in range(nx) if abs(rc[k] - rk) < 0.5 * h]
             if not vals:   # r between cell centres: the nearest cells on both sides
-                vals = [min(zip((abs(abs(x) - rk) for x in xc), water["excess_pressure_cells"]))[1]]
+                vals = [min(zip((abs(x - rk) for x in rc), water["excess_pressure_cells"]))[1]]
             pore_excess.append(sum(vals) / len(vals))
     else:
         pore_excess = [0.0] * nbins
@@ -271,7 +275,8 @@ def main():
         ax.set_xlabel("x [mm]")
         ax.set_ylabel("z [mm]")
         fig.colorbar(lc, ax=ax, label="contact force [N]", shrink=0.8)
-        ax.set_title(f"Force chains, {a.variant} (slot, seen through its thickness)", fontsize=9)
+        seen = "slot, seen through its thickness" if geom.name == "slot" else "3D, seen along y"
+        ax.set_title(f"Force chains, {a.variant} ({seen})", fontsize=9)
         fig.tight_layout()
         # the documentation shows the two variants with rolling resistance
         doc = f"sandpile_force_chains_{a.variant.replace('-', '_')}.png" if a.variant.endswith("rolling") else None
@@ -290,7 +295,7 @@ def main():
         # the water (without the hydrostatic part, which would hide the rest's error)
         tank = summary.get("base_load_less_hydrostatic_over_weights_less_hydrostatic")
         if tank is not None and abs(tank - 1) > 0.02:
-            fails.append(f"total base load less hydrostatic / (buoyant weight) = {tank:.4f}, not within 2 % "
+            fails.append(f"total base load less hydrostatic / (weights less hydrostatic) = {tank:.4f}, not within 2 % "
                          "(is the water still moving? see docs/validation/sandpile.md, The water at rest)")
         if fails:
             sys.exit(f"FAIL {a.variant}: " + "; ".join(fails))

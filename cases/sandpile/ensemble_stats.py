@@ -31,7 +31,7 @@ from seed_stats import VARIANTS, stats  # noqa: E402
 FIELDS = ["dip_ratio", "pile_height", "angle_of_repose_deg", "contact_force_cov",
           "base_force_over_weight_less_fluid_force", "base_load_total_over_weights", "wall_seconds",
           "void_ratio_cov", "force_tail_beta", "fabric_anisotropy_xz_core", "fabric_anisotropy_xz_flank",
-          "fabric_anisotropy_core", "fabric_anisotropy_flank"]
+          "fabric_anisotropy_core", "fabric_anisotropy_flank", "base_force_in_profile", "pile_centroid_off_axis"]
 HOMOGENEITY = [("void_ratio_cov", "void ratio CoV"), ("contact_force_cov", "contact-force CoV"),
                ("force_tail_beta", "force tail beta"), ("fabric_anisotropy_xz_core", "fabric anisotropy (x-z), core"),
                ("fabric_anisotropy_xz_flank", "fabric anisotropy (x-z), flank")]
@@ -132,12 +132,14 @@ def mean_profiles(paths, piles, out, plt):
         groups.setdefault((e["contact"], e["variant"]), []).append(rows)
     fig, ax = plt.subplots(figsize=(7.5, 4.2))
     colours = {"dry": "tab:brown", "dry-rolling": "tab:orange", "wet": "tab:blue", "wet-rolling": "tab:cyan"}
+    styles = {"hooke": ("-", "--"), "hertz": (":", "-.")}
     for (c, v), members in sorted(groups.items()):
         n = min(len(m) for m in members)
         r = [1e3 * float(members[0][k]["r"]) for k in range(n)]
-        kinds = [("sigma_zz", "effective", "-")]
+        solid, dashed = styles.get(c, ("-", "--"))
+        kinds = [("sigma_zz", "effective", solid)]
         if v.startswith("wet"):
-            kinds.append(("total_less_hydrostatic", "total less hydrostatic", "--"))
+            kinds.append(("total_less_hydrostatic", "total less hydrostatic", dashed))
         for key, name, style in kinds:
             mean, se = [], []
             for k in range(n):

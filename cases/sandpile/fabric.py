@@ -36,7 +36,7 @@ def void_ratio_cov(pile, z_base, surface, dr, geom, d2):
     for k, top in enumerate(surface):
         ring = (r >= k * dr) & (r < (k + 1) * dr)
         for side in sides:
-            column = ring & (x * side >= 0) if side else ring
+            column = (ring & (x >= 0) if side > 0 else ring & (x < 0)) if side else ring
             volume = geom.ring_area(k, dr) * dr / len(sides)
             z0 = 0.0
             while z0 + dr <= top - 1.5 * d2:

@@ -8,7 +8,7 @@ back walls are plain LIGGGHTS planes, the base a layer of glued grains (see in.s
 
 Cone (3D, `--cone`, no t): a conical hopper on the z axis, its wall at `angle` from the
 horizontal, the orifice a circle of diameter `orifice` at `z_outlet`; 96 facets around
-(the polygon's flats sit 0.05 % inside the circle). See in.sandpile3d.
+(the polygon's flats sit 0.05 % inside the circle). See in.sandpile (cone 1).
 
 usage: make_hopper.py OUT.stl angle_deg orifice z_outlet z_top t
        make_hopper.py --cone OUT.stl angle_deg orifice z_outlet z_top
@@ -32,7 +32,7 @@ def cone(out, angle, orifice, z0, z1, segments=96):
     with open(out, "w") as f:
         f.write("solid hopper\n")
         for k in range(segments):
-            a, b = 2 * math.pi * k / segments, 2 * math.pi * (k + 1) / segments
+            a, b = 2 * math.pi * k / segments, 2 * math.pi * ((k + 1) % segments) / segments   # the seam closes exactly
             ring = lambda r, z, t: (r * math.cos(t), r * math.sin(t), z)
             quad(f, ring(r0, z0, a), ring(r0, z0, b), ring(r1, z1, b), ring(r1, z1, a))
         f.write("endsolid hopper\n")

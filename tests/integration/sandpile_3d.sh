@@ -4,9 +4,9 @@
 # inscribed round base. Allrun --check asserts no grain lost, the hopper empty and the base
 # force = the weight within 2 % (the pile at rest). Asserted here from its summary: the
 # rings of the radial profile hold at least 95 % of the base force (the pile lies on its
-# round base; the rest is grains that bounced into the floor's corners, 1.9 % at this
+# round base; the rest is grains that bounced into the floor's corners, 2.0 % at this
 # size), and the pile's centre of mass lies within one mean diameter of the hopper's axis
-# (an axisymmetric source: 0.65 mm measured, d = 2.2 mm).
+# (an axisymmetric source: 0.45 mm measured, d = 2.2 mm).
 set -euo pipefail
 out=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
