@@ -8,9 +8,9 @@ Each SUMMARY is one pile's summary.json (analyze.py). Writes OUT_DIR/ensemble.cs
 per pile), OUT_DIR/ensemble.json (per contact law and variant: n, mean, standard deviation
 and standard error of each measure; per comparison: the difference of the dip ratios, its
 standard error sqrt(se_a^2 + se_b^2), whether it is resolved (|difference| >= 2 standard
-errors), and the piles per variant that would resolve a difference of 0.05 at two standard
-errors with the scatter measured so far: n = (sd_a^2 + sd_b^2) / 0.025^2), OUT_DIR/ensemble.md
-(the same as tables, with the homogeneity and fabric measures of fabric.py per variant) and
+errors, with at least MIN_PILES piles per variant), and the piles per variant that would
+resolve a difference of 0.05 at two standard errors with the scatter measured so far:
+n = (sd_a^2 + sd_b^2) / 0.025^2), OUT_DIR/ensemble.md (the same as tables, with the homogeneity and fabric measures of fabric.py per variant) and
 OUT_DIR/dip_ratio.png (every pile, and mean +- standard error) and OUT_DIR/profiles.png
 (each variant's base stress profile averaged over its piles, +- standard error: the
 effective stress, and for wet piles the total less its hydrostatic part, which the legend
@@ -41,6 +41,9 @@ COMPARISONS = [("dry", "dry-rolling", "rolling resistance, dry"),
                ("dry", "wet", "water, without rolling resistance"),
                ("dry-rolling", "wet-rolling", "water, with rolling resistance")]
 RESOLVE = 0.05   # the difference in dip ratio each comparison should resolve at two standard errors
+# A standard deviation from fewer piles is itself too uncertain for a verdict (two piles that
+# happen to agree give a standard error near 0): no comparison is called resolved below this
+MIN_PILES = 4
 
 
 def main():
@@ -81,12 +84,16 @@ def main():
             diff = db["mean"] - da["mean"]
             se = math.sqrt(da["se"] ** 2 + db["se"] ** 2)
             need = math.ceil((da["sd"] ** 2 + db["sd"] ** 2) / (RESOLVE / 2) ** 2) if math.isfinite(se) else None
-            resolved = bool(math.isfinite(se) and abs(diff) >= 2 * se)
+            enough = min(da["n"], db["n"]) >= MIN_PILES
+            resolved = bool(enough and math.isfinite(se) and abs(diff) >= 2 * se)
+            verdict = ("yes" if resolved else "no") if enough else f"too few piles (< {MIN_PILES} per variant)"
             result["comparisons"].append({"contact": c, "a": a, "b": b, "claim": what, "difference": diff, "se": se,
-                                          "resolved": resolved, "piles_needed_per_variant": need,
-                                          "piles_now": [da["n"], db["n"]]})
-            lines.append(f"| {c} | {what}: {b} − {a} | {diff:+.3f} ± {se:.3f} | {'yes' if resolved else 'no'} | "
-                         f"{need if need is not None else 'unknown (one pile each)'} (now {da['n']}, {db['n']}) |")
+                                          "resolved": resolved, "enough_piles": enough,
+                                          "piles_needed_per_variant": need, "piles_now": [da["n"], db["n"]]})
+            estimate = "unknown (one pile each)" if need is None else (
+                str(need) if enough else f"{need}, from a rough scatter")
+            lines.append(f"| {c} | {what}: {b} − {a} | {diff:+.3f} ± {se:.3f} | {verdict} | "
+                         f"{estimate} (now {da['n']}, {db['n']}) |")
     lines += ["", "| contact | variant | " + " | ".join(name for _, name in HOMOGENEITY) + " |",
               "|---|---|" + "---|" * len(HOMOGENEITY)]
     for c in contacts:
