@@ -10,8 +10,8 @@ and standard error of each measure; per comparison: the difference of the dip ra
 standard error sqrt(se_a^2 + se_b^2), whether it is resolved (|difference| >= 2 standard
 errors, with at least MIN_PILES piles per variant), and the piles per variant that would
 resolve a difference of 0.05 at two standard errors with the scatter measured so far:
-n = (sd_a^2 + sd_b^2) / 0.025^2), OUT_DIR/ensemble.md (the same as tables, with the homogeneity and fabric measures of fabric.py per variant) and
-OUT_DIR/dip_ratio.png (every pile, and mean +- standard error) and OUT_DIR/profiles.png
+n = (sd_a^2 + sd_b^2) / 0.025^2), OUT_DIR/ensemble.md (the same as tables, with the
+homogeneity and fabric measures of fabric.py per variant) and OUT_DIR/dip_ratio.png (every pile, and mean +- standard error) and OUT_DIR/profiles.png
 (each variant's base stress profile averaged over its piles, +- standard error: the
 effective stress, and for wet piles the total less its hydrostatic part, which the legend
 states; each pile's profile.csv beside its summary).
