@@ -8,7 +8,9 @@ binned by distance r from the hopper axis in rings of 2 d1 (geometry.py: in the 
 r = |x|, both sides folded, a ring's area 2 dr t_slot; in 3D r = sqrt(x^2 + y^2), an
 annulus), divided by the ring's area, averaged over the last `--samples` dumps (the
 settled window). Dip ratio = sigma at the centre (two innermost strips) / maximum of the
-profile smoothed over three strips. Pile height = top grain above the base; angle of
+profile smoothed over three strips; biased low by the noise (the maximum of a noisy profile
+lies above its mean). Ring dip ratio = sigma at the centre / its mean over R/8 <= r <= R/3
+(R the pile's half-width): two averages, so a flat profile reads 1. Pile height = top grain above the base; angle of
 repose = slope of the free surface between 20 % and 80 % of the pile's half-width.
 Total base stress (wet): the effective stress above plus the pore water's pressure on the
 base, its hydrostatic part rho_f g depth stated apart and its excess from the CFD (probed in
@@ -177,6 +179,14 @@ def main():
     smax = max(smooth[2:])        # off the centre strips: a pile without a dip reads above 1
     dip = s_centre / smax if smax > 0 else float("nan")
     r_peak = r[2 + smooth[2:].index(smax)]
+    # The maximum of a noisy profile lies above its mean, so centre / maximum reads below 1
+    # even for a pile without a dip. The ring ratio compares two averages instead: the
+    # centre against the stress over R/8 <= r <= R/3 (R the pile's half-width), where a dip's
+    # shoulder lies; a flat profile reads 1, a dip below 1.
+    ring = [k for k in range(nbins) if extent / 8 <= r[k] <= extent / 3]
+    ring_area = sum(geom.ring_area(k, dr) for k in ring)
+    s_ring = sum(sigma[k] * geom.ring_area(k, dr) for k in ring) / ring_area if ring_area > 0 else float("nan")
+    dip_ring = s_centre / s_ring if s_ring > 0 else float("nan")
 
     # Homogeneity of the contact forces between grains (the force-chain view): coefficient
     # of variation of the contact force magnitudes, over the window
@@ -218,6 +228,7 @@ def main():
         "grains_left_in_hopper": in_hopper,
         "pile_height": height, "pile_half_width": extent, "angle_of_repose_deg": repose,
         "sigma_centre": s_centre, "sigma_max_smoothed": smax, "r_of_sigma_max": r_peak, "dip_ratio": dip,
+        "sigma_ring": s_ring, "dip_ratio_ring": dip_ring,
         "base_force_total": total, "base_force_in_profile": in_profile, "pile_centroid_off_axis": centroid_offset,
         "grain_weight" + ("_buoyant" if p["wet"] else ""): weight,
         "base_force_over_weight": total / weight,

@@ -28,7 +28,7 @@ sys.path.insert(0, os.environ.get("SOILCFD_TOOLS") or
 import plotting  # noqa: E402
 from seed_stats import VARIANTS, stats  # noqa: E402
 
-FIELDS = ["dip_ratio", "pile_height", "angle_of_repose_deg", "contact_force_cov",
+FIELDS = ["dip_ratio", "dip_ratio_ring", "pile_height", "angle_of_repose_deg", "contact_force_cov",
           "base_force_over_weight_less_fluid_force", "base_load_total_over_weights", "wall_seconds",
           "void_ratio_cov", "force_tail_beta", "fabric_anisotropy_xz_core", "fabric_anisotropy_xz_flank",
           "fabric_anisotropy_core", "fabric_anisotropy_flank", "base_force_in_profile", "pile_centroid_off_axis"]
@@ -40,6 +40,8 @@ COMPARISONS = [("dry", "dry-rolling", "rolling resistance, dry"),
                ("wet", "wet-rolling", "rolling resistance, wet"),
                ("dry", "wet", "water, without rolling resistance"),
                ("dry-rolling", "wet-rolling", "water, with rolling resistance")]
+# The two dip measures (analyze.py): the maximum's is biased low by the profile's noise
+DIPS = [("dip_ratio", "centre / maximum"), ("dip_ratio_ring", "centre / ring R/8-R/3")]
 RESOLVE = 0.05   # the difference in dip ratio each comparison should resolve at two standard errors
 # A standard deviation from fewer piles is itself too uncertain for a verdict (two piles that
 # happen to agree give a standard error near 0): no comparison is called resolved below this
@@ -55,8 +57,8 @@ def main():
         for e in piles:
             w.writerow([e["contact"], e["variant"], e["seed"]] + [e.get(k) for k in FIELDS])
     result = {"piles": len(piles), "resolve_dip_difference": RESOLVE, "groups": {}, "comparisons": []}
-    lines = ["| contact | variant | piles | dip ratio mean ± s.e. (s.d.) | height [mm] | repose [deg] | contact-force CoV | total base load / weights |",
-             "|---|---|---|---|---|---|---|---|"]
+    lines = ["| contact | variant | piles | dip ratio (centre / maximum) mean ± s.e. (s.d.) | ring dip ratio (centre / R/8-R/3) mean ± s.e. (s.d.) | height [mm] | repose [deg] | contact-force CoV | total base load / weights |",
+             "|---|---|---|---|---|---|---|---|---|"]
     contacts = sorted({e["contact"] for e in piles})
     for c in contacts:
         result["groups"][c] = {}
@@ -69,31 +71,33 @@ def main():
             g["seeds"] = sorted(int(r["seed"]) for r in rows)
             result["groups"][c][v] = g
             d = g["dip_ratio"]
+            dr = g.get("dip_ratio_ring", {"mean": float("nan"), "se": float("nan"), "sd": float("nan")})
             load = g.get("base_load_total_over_weights", {}).get("mean", float("nan"))
             lines.append(f"| {c} | {v} | {d['n']} | {d['mean']:.3f} ± {d['se']:.3f} ({d['sd']:.3f}) | "
+                         f"{dr['mean']:.3f} ± {dr['se']:.3f} ({dr['sd']:.3f}) | "
                          f"{1e3 * g['pile_height']['mean']:.1f} | {g['angle_of_repose_deg']['mean']:.1f} | "
                          f"{g['contact_force_cov']['mean']:.3f} | {load:.4f} |")
-    lines += ["", "| contact | claim | difference of dip ratio (b − a) ± s.e. | resolved at 2 s.e.? | piles per variant to resolve 0.05 |",
-              "|---|---|---|---|---|"]
-    for c in contacts:
+    lines += ["", "| contact | claim | dip measure | difference (b − a) ± s.e. | resolved at 2 s.e.? | piles per variant to resolve 0.05 |",
+              "|---|---|---|---|---|---|"]
+    for c, (key, measure), (a, b, what) in ((c, m, w) for c in contacts for w in COMPARISONS for m in DIPS):
         groups = result["groups"][c]
-        for a, b, what in COMPARISONS:
-            if a not in groups or b not in groups:
-                continue
-            da, db = groups[a]["dip_ratio"], groups[b]["dip_ratio"]
-            diff = db["mean"] - da["mean"]
-            se = math.sqrt(da["se"] ** 2 + db["se"] ** 2)
-            need = math.ceil((da["sd"] ** 2 + db["sd"] ** 2) / (RESOLVE / 2) ** 2) if math.isfinite(se) else None
-            enough = min(da["n"], db["n"]) >= MIN_PILES
-            resolved = bool(enough and math.isfinite(se) and abs(diff) >= 2 * se)
-            verdict = ("yes" if resolved else "no") if enough else f"too few piles (< {MIN_PILES} per variant)"
-            result["comparisons"].append({"contact": c, "a": a, "b": b, "claim": what, "difference": diff, "se": se,
-                                          "resolved": resolved, "enough_piles": enough,
-                                          "piles_needed_per_variant": need, "piles_now": [da["n"], db["n"]]})
-            estimate = "unknown (one pile each)" if need is None else (
-                str(need) if enough else f"{need}, from a rough scatter")
-            lines.append(f"| {c} | {what}: {b} − {a} | {diff:+.3f} ± {se:.3f} | {verdict} | "
-                         f"{estimate} (now {da['n']}, {db['n']}) |")
+        if a not in groups or b not in groups or key not in groups[a] or key not in groups[b]:
+            continue
+        da, db = groups[a][key], groups[b][key]
+        diff = db["mean"] - da["mean"]
+        se = math.sqrt(da["se"] ** 2 + db["se"] ** 2)
+        need = math.ceil((da["sd"] ** 2 + db["sd"] ** 2) / (RESOLVE / 2) ** 2) if math.isfinite(se) else None
+        enough = min(da["n"], db["n"]) >= MIN_PILES
+        resolved = bool(enough and math.isfinite(se) and abs(diff) >= 2 * se)
+        verdict = ("yes" if resolved else "no") if enough else f"too few piles (< {MIN_PILES} per variant)"
+        result["comparisons"].append({"contact": c, "a": a, "b": b, "claim": what, "measure": key,
+                                      "difference": diff, "se": se,
+                                      "resolved": resolved, "enough_piles": enough,
+                                      "piles_needed_per_variant": need, "piles_now": [da["n"], db["n"]]})
+        estimate = "unknown (one pile each)" if need is None else (
+            str(need) if enough else f"{need}, from a rough scatter")
+        lines.append(f"| {c} | {what}: {b} − {a} | {measure} | {diff:+.3f} ± {se:.3f} | {verdict} | "
+                     f"{estimate} (now {da['n']}, {db['n']}) |")
     lines += ["", "| contact | variant | " + " | ".join(name for _, name in HOMOGENEITY) + " |",
               "|---|---|" + "---|" * len(HOMOGENEITY)]
     for c in contacts:
@@ -114,17 +118,21 @@ def main():
         fig, ax = plt.subplots(figsize=(7, 4))
         labels = []
         for x, (c, v) in enumerate((c, v) for c in contacts for v in VARIANTS if v in result["groups"][c]):
-            vals = [e["dip_ratio"] for e in piles if e["contact"] == c and e["variant"] == v]
-            ax.plot([x] * len(vals), vals, "o", color="0.6", ms=4)
-            d = result["groups"][c][v]["dip_ratio"]
-            ax.errorbar([x + 0.18], [d["mean"]], yerr=[d["se"] if math.isfinite(d["se"]) else 0], fmt="s",
-                        color="k", capsize=4)
+            for (key, measure), dx, light, dark in zip(DIPS, (-0.2, 0.2), ("0.6", "lightsteelblue"), ("k", "tab:blue")):
+                if key not in result["groups"][c][v]:
+                    continue
+                vals = [e[key] for e in piles if e["contact"] == c and e["variant"] == v and e.get(key) is not None]
+                ax.plot([x + dx] * len(vals), vals, "o", color=light, ms=4)
+                d = result["groups"][c][v][key]
+                ax.errorbar([x + dx + 0.1], [d["mean"]], yerr=[d["se"] if math.isfinite(d["se"]) else 0], fmt="s",
+                            color=dark, capsize=4, label=measure if x == 0 else None)
             labels.append(f"{v}\n{c}" if len(contacts) > 1 else v)
         ax.axhline(1.0, color="grey", lw=0.8, ls=":")
         ax.set_xticks(range(len(labels)))
         ax.set_xticklabels(labels, fontsize=8)
-        ax.set_ylabel("dip ratio  sigma(centre) / sigma_max")
-        ax.set_title(f"{len(piles)} piles: each pile (grey), mean ± standard error (black)", fontsize=9)
+        ax.set_ylabel("dip ratio")
+        ax.legend(fontsize=8, loc="lower right")
+        ax.set_title(f"{len(piles)} piles: each pile (light), mean ± standard error (dark)", fontsize=9)
         fig.tight_layout()
         plotting.save(fig, os.path.join(out, "dip_ratio.png"), dpi=120)
         mean_profiles(paths, piles, out, plt)
