@@ -7,7 +7,8 @@
 function_object() joins a function object's .dat files over its start times (a resumed run
 starts a new folder), vectors flattened into columns; internal_field() and
 internal_vector_z() read a written field's cell values, labels() a polyMesh list (owner,
-neighbour), last_time() finds the latest time folder."""
+neighbour), last_time() finds the latest time folder, probe_points() where a probes
+function object's file says its probes are."""
 import os
 import re
 
@@ -21,6 +22,16 @@ def read_dat(path):
                 continue
             rows.append([float(x) for x in line.replace("(", " ").replace(")", " ").split()])
     return rows
+
+
+def probe_points(path):
+    """The (x, y, z) of each probe, from the "# Probe k (x y z)" header of a probes file."""
+    points = []
+    with open(path) as f:
+        for line in f:
+            if line.startswith("# Probe"):
+                points.append(tuple(float(v) for v in line.split("(")[1].split(")")[0].split()))
+    return points
 
 
 def function_object(cfd, name, filename):

@@ -20,6 +20,7 @@ import sys
 
 sys.path.insert(0, os.environ.get("SOILCFD_TOOLS") or
                 os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "tools"))
+import foam_results  # noqa: E402
 import plotting  # noqa: E402
 
 
@@ -136,7 +137,7 @@ def main():
 
     # Pore pressure at the cell centres of the packing (probes), excess due to the surcharge.
     probe_file = os.path.join(res, "run/consolidation/CFD/postProcessing/porePressure/0/p")
-    zprobe = [float(l.split("(")[1].split(")")[0].split()[2]) for l in open(probe_file) if l.startswith("# Probe")]
+    zprobe = [z for _, _, z in foam_results.probe_points(probe_file)]
     zs = sorted(set(zprobe))   # several probes per height (3D): their mean
     group = [[i for i, z in enumerate(zprobe) if z == zz] for zz in zs]
     rows = []

@@ -72,29 +72,31 @@ def sample_rows(rows, times):
     return [min(rows, key=lambda r: abs(r[0] - t)) for t in times]
 
 
-def total_stress(vdir, p, sampled, grains, n):
+def total_stress(vdir, p, geom, sampled, grains):
     """The water's share of the base's load, wet runs: the pore pressure on the floor (the
     hydrostatic rho_f g depth, stated apart, plus the CFD's excess, integrated over the base
     and probed in each base cell), and the fluid's force on the glued base grains, averaged
     over the sampled dumps. Their sum with the grains' contacts is the base's total load;
     at rest it equals the pile's weight plus the water's: the momentum balance of the tank."""
-    from foam_results import function_object
+    from foam_results import function_object, probe_points
     cfd = os.path.join(vdir, "run", "CFD")
-    times = [step_of(f) * p["dt_dem"] for f in sampled]
+    n = len(sampled)
+    times = [step * p["dt_dem"] for step, _ in sampled]
     rho_f, g = p["rho_f"], 9.81
-    area = geometry.of(p).floor_area()
+    area = geom.floor_area()
     excess = sum(r[1] for r in sample_rows(function_object(cfd, "baseExcessPressure", "surfaceFieldValue.dat"), times)) / n
     probes = [r[1:] for r in sample_rows(function_object(cfd, "basePressure", "p"), times)]
     excess_cells = [rho_f * sum(col) / n for col in zip(*probes)]
-    base_fluid_z = 0.0
-    for f in sampled:
-        base_fluid_z += sum(q["f_cfd[3]"] for q in read_grains(f) if int(q["type"]) == 2) / n
+    # where Allrun put the probes (the first start time's file names them)
+    first = sorted(os.listdir(os.path.join(cfd, "postProcessing", "basePressure")), key=float)[0]
+    cells_r = [geom.radius(x, y) for x, y, _ in probe_points(os.path.join(cfd, "postProcessing", "basePressure", first, "p"))]
+    base_fluid_z = sum(q["f_cfd[3]"] for _, dump in sampled for q in dump if int(q["type"]) == 2) / n
     volume = {t: sum(4 / 3 * math.pi * q["radius"] ** 3 for q in grains if int(q["type"]) == t) for t in (1, 2)}
     depth = p["water_depth"]
     return {
         "area": area, "hydrostatic_pressure": rho_f * g * depth,
         "hydrostatic_force": rho_f * g * depth * area, "excess_pressure_force": rho_f * excess,
-        "excess_pressure_cells": excess_cells,
+        "excess_pressure_cells": excess_cells, "excess_pressure_cells_r": cells_r,
         "fluid_force_on_base_grains_z": base_fluid_z,
         "water_weight": rho_f * g * (area * depth - volume[1] - volume[2]),
     }
@@ -117,7 +119,8 @@ def main():
         sys.exit(f"ERROR: {vdir}: no grains.*.dump or contacts.*.local written")
     window = [read_contacts(f) for f in contact_files[-a.samples:]]   # read once, used thrice
 
-    grains = read_grains(grain_files[-1])
+    sampled = [(step_of(f), read_grains(f)) for f in grain_files[-a.samples:]]   # read once
+    grains = sampled[-1][1]
     base_ids = {int(q["id"]) for q in grains if int(q["type"]) == 2}
     pile = [q for q in grains if int(q["type"]) == 1]
     z_base = max(q["z"] + q["radius"] for q in grains if int(q["type"]) == 2)
@@ -128,10 +131,9 @@ def main():
     # fluid force on the pile (f_cfd[3] of the wet runs), over the same window
     fluid_z = 0.0
     if p["wet"]:
-        for f in grain_files[-a.samples:]:
-            fluid_z += sum(q["f_cfd[3]"] for q in read_grains(f) if int(q["type"]) == 1) / a.samples
+        fluid_z = sum(q["f_cfd[3]"] for _, dump in sampled for q in dump if int(q["type"]) == 1) / len(sampled)
     supported = gravity - fluid_z if p["wet"] else gravity
-    water = total_stress(vdir, p, grain_files[-a.samples:], grains, a.samples) if p["wet"] else None
+    water = total_stress(vdir, p, geom, sampled, grains) if p["wet"] else None
     in_hopper = sum(1 for q in pile if q["z"] > p["z_out"])
 
     dr = 2 * p["d1"]
@@ -150,9 +152,18 @@ def main():
             if k < nbins:      # (3D: the square floor's corners lie beyond the round base)
                 sigma[k] += fz / geom.ring_area(k, dr) / len(window)
     r = [(k + 0.5) * dr for k in range(nbins)]
+
+    def force_on(rings):
+        """The base force the profile holds over the given rings, and their area."""
+        return (sum(sigma[k] * geom.ring_area(k, dr) for k in rings), sum(geom.ring_area(k, dr) for k in rings))
+
+    def mean_over(rings):
+        force, area = force_on(rings)
+        return force / area if area > 0 else float("nan")
+
     # how much of the base force the profile holds (3D: the square floor's corners are off
     # the round base) and how far the pile's centre of mass lies from the hopper's axis
-    in_profile = sum(sk * geom.ring_area(k, dr) for k, sk in enumerate(sigma)) / total if total > 0 else float("nan")
+    in_profile = force_on(range(nbins))[0] / total if total > 0 else float("nan")
     mass = sum(q["mass"] for q in pile)
     centroid_offset = geom.radius(sum(q["mass"] * q["x"] for q in pile) / mass,
                                   sum(q["mass"] * q["y"] for q in pile) / mass) if mass > 0 else float("nan")
@@ -174,8 +185,7 @@ def main():
     # smoothed over three strips (one strip holds a few base grains only, so it is noisy),
     # outside the two centre strips.
     smooth = [sum(sigma[max(0, k - 1):k + 2]) / len(sigma[max(0, k - 1):k + 2]) for k in range(nbins)]
-    s_centre = (sigma[0] * geom.ring_area(0, dr) + sigma[1] * geom.ring_area(1, dr)) / (
-        geom.ring_area(0, dr) + geom.ring_area(1, dr))     # the two rings' force over their area
+    s_centre = mean_over(range(2))
     smax = max(smooth[2:])        # off the centre strips: a pile without a dip reads above 1
     dip = s_centre / smax if smax > 0 else float("nan")
     r_peak = r[2 + smooth[2:].index(smax)]
@@ -183,9 +193,7 @@ def main():
     # even for a pile without a dip. The ring ratio compares two averages instead: the
     # centre against the stress over R/8 <= r <= R/3 (R the pile's half-width), where a dip's
     # shoulder lies; a flat profile reads 1, a dip below 1.
-    ring = [k for k in range(nbins) if extent / 8 <= r[k] <= extent / 3]
-    ring_area = sum(geom.ring_area(k, dr) for k in ring)
-    s_ring = sum(sigma[k] * geom.ring_area(k, dr) for k in ring) / ring_area if ring_area > 0 else float("nan")
+    s_ring = mean_over([k for k in range(nbins) if extent / 8 <= r[k] <= extent / 3])
     dip_ring = s_centre / s_ring if s_ring > 0 else float("nan")
 
     # Homogeneity of the contact forces between grains (the force-chain view): coefficient
@@ -201,15 +209,11 @@ def main():
     # the total base stress: the grains' (effective) plus the pore water's, hydrostatic and
     # excess (the base cells' probes, folded about the axis like the strips)
     if water:
-        nx = len(water["excess_pressure_cells"])
-        h = 2 * p["X"] / nx
-        # the probes' distances from the axis (Allrun: the slot's mid-plane; in 3D the row of
-        # cells along x whose centres lie nearest y = 0)
-        y_probe = h / 2 if geom.name == "cone" and nx % 2 == 0 else 0.0
-        rc = [geom.radius(-p["X"] + (k + 0.5) * h, y_probe) for k in range(nx)]
+        h = 2 * p["X"] / len(water["excess_pressure_cells"])
+        rc = water["excess_pressure_cells_r"]
         pore_excess = []
         for rk in r:
-            vals = [water["excess_pressure_cells"][k] for k in range(nx) if abs(rc[k] - rk) < 0.5 * h]
+            vals = [pe for rk_cell, pe in zip(rc, water["excess_pressure_cells"]) if abs(rk_cell - rk) < 0.5 * h]
             if not vals:   # r between cell centres: the nearest cells on both sides
                 vals = [min(zip((abs(x - rk) for x in rc), water["excess_pressure_cells"]))[1]]
             pore_excess.append(sum(vals) / len(vals))
@@ -286,8 +290,7 @@ def main():
         ax.set_xlabel("x [mm]")
         ax.set_ylabel("z [mm]")
         fig.colorbar(lc, ax=ax, label="contact force [N]", shrink=0.8)
-        seen = "slot, seen through its thickness" if geom.name == "slot" else "3D, seen along y"
-        ax.set_title(f"Force chains, {a.variant} ({seen})", fontsize=9)
+        ax.set_title(f"Force chains, {a.variant} ({geom.view})", fontsize=9)
         fig.tight_layout()
         # the documentation shows the two variants with rolling resistance
         doc = f"sandpile_force_chains_{a.variant.replace('-', '_')}.png" if a.variant.endswith("rolling") else None

@@ -71,10 +71,10 @@ def main():
             g["seeds"] = sorted(int(r["seed"]) for r in rows)
             result["groups"][c][v] = g
             d = g["dip_ratio"]
-            dr = g.get("dip_ratio_ring", {"mean": float("nan"), "se": float("nan"), "sd": float("nan")})
+            ring = g.get("dip_ratio_ring", {"mean": float("nan"), "se": float("nan"), "sd": float("nan")})
             load = g.get("base_load_total_over_weights", {}).get("mean", float("nan"))
             lines.append(f"| {c} | {v} | {d['n']} | {d['mean']:.3f} ± {d['se']:.3f} ({d['sd']:.3f}) | "
-                         f"{dr['mean']:.3f} ± {dr['se']:.3f} ({dr['sd']:.3f}) | "
+                         f"{ring['mean']:.3f} ± {ring['se']:.3f} ({ring['sd']:.3f}) | "
                          f"{1e3 * g['pile_height']['mean']:.1f} | {g['angle_of_repose_deg']['mean']:.1f} | "
                          f"{g['contact_force_cov']['mean']:.3f} | {load:.4f} |")
     lines += ["", "| contact | claim | dip measure | difference (b − a) ± s.e. | resolved at 2 s.e.? | piles per variant to resolve 0.05 |",
@@ -152,19 +152,17 @@ def mean_profiles(paths, piles, out, plt):
         n = min(len(m) for m in members)
         r = [1e3 * float(members[0][k]["r"]) for k in range(n)]
         solid, dashed = styles.get(c, ("-", "--"))
-        kinds = [("sigma_zz", "effective", solid)]
+        kinds = [("effective", solid, False)]        # (name, line, with the excess pore pressure)
         if v.startswith("wet"):
-            kinds.append(("total_less_hydrostatic", "total less hydrostatic", dashed))
-        for key, name, style in kinds:
+            kinds.append(("total less hydrostatic", dashed, True))
+        for name, style, pore in kinds:
             mean, se = [], []
             for k in range(n):
-                vals = [float(m[k]["sigma_zz"]) + (float(m[k]["pore_excess"]) if key != "sigma_zz" else 0.0)
-                        for m in members]
-                st = stats(vals)
+                st = stats([float(m[k]["sigma_zz"]) + (float(m[k]["pore_excess"]) if pore else 0.0) for m in members])
                 mean.append(st["mean"])
                 se.append(st["se"] if math.isfinite(st["se"]) else 0.0)
             label = f"{v} ({c}), {name}, {len(members)} piles"
-            if key != "sigma_zz":
+            if pore:
                 label += f" (+ {float(members[0][0]['pore_hydrostatic']):.0f} Pa hydrostatic)"
             ax.plot(r, mean, style, color=colours.get(v, "k"), label=label, lw=1.4)
             ax.fill_between(r, [a - b for a, b in zip(mean, se)], [a + b for a, b in zip(mean, se)],

@@ -30,14 +30,13 @@ def void_ratio_cov(pile, z_base, surface, dr, geom, d2):
     r = np.array([geom.radius(q["x"], q["y"]) for q in pile])
     z = np.array([q["z"] for q in pile]) - z_base
     vol = np.array([4 / 3 * math.pi * q["radius"] ** 3 for q in pile])
-    # the slot's columns k on both sides apart (a cell each), 3D's annulus k whole
-    sides = (-1, 1) if geom.name == "slot" else (0,)
+    parts = geom.ring_parts(x)
     cells = []
     for k, top in enumerate(surface):
         ring = (r >= k * dr) & (r < (k + 1) * dr)
-        for side in sides:
-            column = (ring & (x >= 0) if side > 0 else ring & (x < 0)) if side else ring
-            volume = geom.ring_area(k, dr) * dr / len(sides)
+        for part in parts:
+            column = ring & part
+            volume = geom.ring_area(k, dr) * dr / len(parts)
             z0 = 0.0
             while z0 + dr <= top - 1.5 * d2:
                 phi = vol[column & (z >= z0) & (z < z0 + dr)].sum() / volume
