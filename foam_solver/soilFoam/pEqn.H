@@ -14,7 +14,11 @@ surfaceScalarField phiHbyA
 // c = n in model A, 1 in model B
 surfaceScalarField Dp("Dp", porosityf*(modelA ? porosityf : unityf)*fvc::interpolate(rAU));
 
-constrainPressure(p, U, phiHbyA, Dp);
+// A fixedFluxPressure patch makes the face flux n_b U_b.S, n_b the porosity next to it (n in
+// the role of a compressible solver's rho): U is interstitial on the patches as inside, so a
+// fixed velocity lets in n_b U_b whatever the pressure's condition (interstitialInletVelocity,
+// U_b = q / n_b, lets in the superficial q: docs/user/boundary-conditions.md).
+constrainPressure(p, porosity, U, phiHbyA, Dp);
 
 while (pimple.correctNonOrthogonal())
 {

@@ -1,7 +1,8 @@
 """Per layer of the layered bed: the grains' drag against the Di Felice closure at the
 layer's own porosity and the flux through it (q / n the interstitial velocity; the grains
 are at rest). Reads the last time directory of CFD/ (phi, porosity, U) and the last frame of
-results/grains.dump (id z drag_z). Arguments: RUN_DIR TOL DT_DEM. Also prints what the cell-centre U of the momentum
+results/grains.dump (id z drag_z). Arguments: RUN_DIR TOL DT_DEM [FLUX]: FLUX, the superficial
+velocity every face must carry (to 1e-6; n0xV: the bottom cell's porosity times V). Also prints what the cell-centre U of the momentum
 equation would have given. Exit 1 if a layer is off by more than TOL (relative)."""
 import math
 import re
@@ -73,7 +74,16 @@ def main():
               f"{len(drags)} grains, drag {mean:.6e} N, "
               f"closure {closure:.6e} N: {100 * err:+.3f} %; cell-centre U would give {100 * (old / closure - 1):+.2f} %")
     print(f"worst layer {100 * worst:.3f} % (tolerance {100 * tol:.3g} %)")
-    return 0 if worst <= tol else 1
+    ok = worst <= tol
+    if len(sys.argv) > 4:
+        spec = sys.argv[4]
+        want = n[0] * float(spec[3:]) if spec.startswith("n0x") else float(spec)
+        # frozen grains: dn/dt = 0, so every face carries the inlet's flux (to the solver's tolerance)
+        off = max(abs(f / CELL ** 2 / want - 1) for f in phi)
+        print(f"flux through the faces: {min(phi) / CELL ** 2:.9e} to {max(phi) / CELL ** 2:.9e} m/s, "
+              f"expected {want:.9e} ({spec}): worst {off:.2e} (tolerance 1e-6)")
+        ok = ok and off <= 1e-6
+    return 0 if ok else 1
 
 
 if __name__ == "__main__":
