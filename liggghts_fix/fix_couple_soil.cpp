@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 
 #include "atom.h"
@@ -32,7 +33,7 @@ using soilcfd::FluidRecord;
 FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), warned_explicit(false), warned_law(false),
-  fluid(NULL), record(NULL), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false)
+  fluid(NULL), record(NULL), record_rows(0), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false)
 {
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
   command_ = "fix " + command_;
@@ -87,13 +88,14 @@ FixCoupleSoil::~FixCoupleSoil()
   atom->delete_callback(id, 0);
   atom->delete_callback(id, 1);
   memory->destroy(fluid);
-  memory->destroy(record);
+  if (record) free(record[0]);
+  memory->sfree(record);
   memory->sfree(forcerows);
 }
 
 int FixCoupleSoil::setmask()
 {
-  return FixConst::POST_FORCE;
+  return FixConst::POST_FORCE | FixConst::PRE_EXCHANGE;
 }
 
 /* ---------------------------------------------------------------------- */
@@ -174,7 +176,30 @@ void FixCoupleSoil::setup(int)
       for (int k = 0; k < 3; k++) f[i][k] += record[i][DragRecord::ForceX + k];
     return;
   }
-  apply(false);
+  check_in_box();
+  apply<false>();
+}
+
+// LIGGGHTS drops a particle that has left a fixed boundary when it exchanges atoms, at the
+// next reneighbouring, and only counts it as lost later: here, just before, it is named.
+void FixCoupleSoil::pre_exchange()
+{
+  check_in_box();
+}
+
+void FixCoupleSoil::check_in_box()
+{
+  double **x = atom->x;
+  const int nlocal = atom->nlocal;
+  double lo[3], hi[3];
+  for (int k = 0; k < 3; k++) {
+    const bool periodic = domain->periodicity[k];
+    lo[k] = periodic ? -HUGE_VAL : domain->boxlo[k];
+    hi[k] = periodic ? HUGE_VAL : domain->boxhi[k];
+  }
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 3; k++)
+      if (!(x[i][k] >= lo[k] && x[i][k] <= hi[k])) left_box(i, k);  // NaN too
 }
 
 void FixCoupleSoil::post_force(int)
@@ -182,7 +207,7 @@ void FixCoupleSoil::post_force(int)
   // Timed here, inside LIGGGHTS' step, so that the coupled run itself tells what its
   // per-step drag costs (soilFoam's breakdown), at the same machine speed as the rest.
   const double start = MPI_Wtime();
-  apply(true);
+  apply<true>();
   stepseconds += MPI_Wtime() - start;
   ++nsteps;
   have_last = true;
@@ -195,6 +220,8 @@ void FixCoupleSoil::begin_subcycle()
   double gravity[3] = {0.0, 0.0, 0.0};
   if (gravity_fix) gravity_fix->get_gravity(gravity);
   drag_->setGravity(gravity);
+  // A particle with a position that is not a number may never trigger a reneighbouring
+  check_in_box();
   const int n = atom->nlocal;
   for (int i = 0; i < n; i++) drag_->begin(fluid[i], record[i], grain(i), nsteps);
   nsteps = 0;
@@ -269,32 +296,20 @@ void FixCoupleSoil::left_box(int i, int axis)
    drag (and buoyancy) from the current velocity and the frozen fluid state
 ------------------------------------------------------------------------- */
 
-void FixCoupleSoil::apply(bool accumulate)
+template <bool Accumulate>
+void FixCoupleSoil::apply()
 {
-  double **x = atom->x;
   double **v = atom->v;
   double **f = atom->f;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
-  // LIGGGHTS drops a particle that leaves a fixed boundary at the next reneighbouring and
-  // only counts it as lost later; here it is named at once.
-  double lo[3], hi[3];
-  for (int k = 0; k < 3; k++) {
-    const bool periodic = domain->periodicity[k];
-    lo[k] = periodic ? -HUGE_VAL : domain->boxlo[k];
-    hi[k] = periodic ? HUGE_VAL : domain->boxhi[k];
-  }
-
   long long coupled = 0, evaluated = 0;
   for (int i = 0; i < nlocal; i++) {
-    const double *xi = x[i];
-    for (int k = 0; k < 3; k++)
-      if (!(xi[k] >= lo[k] && xi[k] <= hi[k])) left_box(i, k);
     double *r = record[i];
     if (!soilcfd::GrainDrag::inFluid(r)) continue;  // its force was zeroed by begin_subcycle
     ++coupled;
     double force[3];
-    const unsigned flags = drag_->step(fluid[i], r, v[i], dt, accumulate, force, [&] { return grain(i); });
+    const unsigned flags = drag_->step<Accumulate>(fluid[i], r, v[i], dt, force, [&] { return grain(i); });
     for (int k = 0; k < 3; k++) f[i][k] += force[k];
     if (flags) {
       ++evaluated;
@@ -303,7 +318,7 @@ void FixCoupleSoil::apply(bool accumulate)
     }
   }
   evaluations += evaluated;
-  if (accumulate) grainsteps += coupled;
+  if (Accumulate) grainsteps += coupled;
 }
 
 /* ----------------------------------------------------------------------
@@ -313,7 +328,20 @@ void FixCoupleSoil::apply(bool accumulate)
 void FixCoupleSoil::grow_arrays(int nmax)
 {
   memory->grow(fluid, nmax, FluidRecord::size, "couple/soil:fluid");
-  memory->grow(record, nmax, DragRecord::size, "couple/soil:record");
+  // The records in one block aligned to a cache line, so that each row (three lines) starts
+  // one: a DEM step then writes one line per grain (dem_engine.hpp)
+  static_assert(DragRecord::size * sizeof(double) % 64 == 0, "a record is a whole number of cache lines");
+  const size_t bytes = static_cast<size_t>(nmax > 0 ? nmax : 1) * DragRecord::size * sizeof(double);
+  double *block = static_cast<double *>(aligned_alloc(64, bytes));
+  if (!block) error->one(HERE, (command_ + ": out of memory for the particles' drag records").c_str());
+  if (record) {
+    memcpy(block, record[0], static_cast<size_t>(record_rows) * DragRecord::size * sizeof(double));
+    free(record[0]);
+  }
+  record = static_cast<double **>(memory->srealloc(record, sizeof(double *) * (nmax > 0 ? nmax : 1), "couple/soil:record"));
+  for (int i = 0; i < nmax; i++) record[i] = block + static_cast<size_t>(i) * DragRecord::size;
+  if (nmax == 0) record[0] = block;
+  record_rows = nmax;
   // The per-atom output is three columns of the record: rows of their own that point there
   forcerows = static_cast<double **>(memory->srealloc(forcerows, sizeof(double *) * nmax, "couple/soil:forcerows"));
   for (int i = 0; i < nmax; i++) forcerows[i] = &record[i][DragRecord::ForceX];

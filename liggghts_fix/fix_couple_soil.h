@@ -8,8 +8,8 @@
    state (velocity, porosity, pressure gradient) frozen over the sub-cycle, adds
    drag and buoyancy to the particle force, and sums the drag so the fluid gets
    the interval average. What does not change within the sub-cycle is worked out
-   once at its start (begin_subcycle), so a DEM step costs a few multiplications,
-   a square root and about two cache lines per grain. Keywords and defaults:
+   once at its start (begin_subcycle), so a DEM step costs a few multiplications
+   and three cache lines per grain. Keywords and defaults:
    docs/user/fix_couple_soil.md.
 ------------------------------------------------------------------------- */
 
@@ -40,6 +40,7 @@ class FixCoupleSoil : public Fix {
   void init();
   void setup(int);
   void post_force(int);
+  void pre_exchange();
 
   void grow_arrays(int);
   void copy_arrays(int, int, int);
@@ -68,7 +69,8 @@ class FixCoupleSoil : public Fix {
   int steps_accumulated() const { return nsteps; }
 
  private:
-  void apply(bool accumulate);
+  template <bool Accumulate> void apply();
+  void check_in_box();
   soilcfd::Grain grain(int i) const;
   void left_box(int i, int axis);
   bool integrated(int groupbit) const;
@@ -85,7 +87,9 @@ class FixCoupleSoil : public Fix {
   std::string command_;
 
   double **fluid;                     // per atom: soilcfd::FluidRecord (written by the adapter)
-  double **record;                    // per atom: soilcfd::DragRecord (sums, sub-cycle constants)
+  double **record;                    // per atom: soilcfd::DragRecord (sums, sub-cycle constants),
+                                      // rows in one block aligned to a cache line (grow_arrays)
+  int record_rows;                    // rows the block holds
   double **forcerows;                 // per atom: &record[i][ForceX], drag + buoyancy of the last
                                       // step, the fix's per-atom output f_ID[1..3]
   int nsteps;

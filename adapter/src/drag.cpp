@@ -16,6 +16,11 @@ double DragLaw::slope(const DragInput& in) const {
   return b1 > 0.0 && b2 > 0.0 ? std::log(b2 / b1) / std::log(1.01) : 0.0;
 }
 
+double DragLaw::betaAndSlope(const DragInput& in, double* s) const {
+  *s = slope(in);
+  return beta(in);
+}
+
 double DragLaw::maxReynolds() const { return HUGE_VAL; }
 
 }  // namespace soilcfd

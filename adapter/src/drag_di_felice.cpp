@@ -37,27 +37,36 @@ class DiFelice final : public DragLaw {
   explicit DiFelice(const Settings& s) : c_(diFeliceCoefficients(s)) {}
 
   double beta(const DragInput& in) const override {
-    const double Re = particleReynolds(in);
-    // C_d |u_r| rewritten as (a sqrt|u_r| + b sqrt(mu/(n rho d)))^2 so that it stays
-    // finite (Stokes-like) as the slip goes to zero instead of dividing 0 by 0.
-    const double s = c_.cdA * std::sqrt(in.slip) +
-                     c_.cdB * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
-    const double cdTimesSlip = s * s;
-    return 0.125 * kPi * in.rhoFluid * in.diameter * in.diameter *
-           cdTimesSlip * std::pow(in.porosity, 1.0 - diFeliceChi(Re, c_));
+    double unused;
+    return betaAndSlope(in, &unused);
   }
 
-  // d ln beta / d ln u = 2 d ln s / d ln u - ln(n) d chi / d ln Re, with
-  // d ln s / d ln u = (a/2) sqrt(u) / s and d chi / d log10 Re = -dip g exp(-g^2/2),
-  // g = c - log10 Re: as cheap as the parts of beta it shares.
   double slope(const DragInput& in) const override {
+    double s;
+    betaAndSlope(in, &s);
+    return s;
+  }
+
+  // beta: C_d |u_r| rewritten as (a sqrt|u_r| + b sqrt(mu/(n rho d)))^2 so that it stays
+  // finite (Stokes-like) as the slip goes to zero instead of dividing 0 by 0.
+  // slope: d ln beta / d ln u = 2 d ln s / d ln u - ln(n) d chi / d ln Re, with
+  // d ln s / d ln u = (a/2) sqrt(u) / s and d chi / d log10 Re = -dip g exp(-g^2/2),
+  // g = c - log10 Re. The two share the square roots, the logarithm of Re and the
+  // exponential of chi: beta and its slope together cost one logarithm more than beta.
+  double betaAndSlope(const DragInput& in, double* slope) const override {
     const double Re = particleReynolds(in);
-    if (!(Re > 0.0)) return 0.0;
     const double root = c_.cdA * std::sqrt(in.slip);
     const double s = root + c_.cdB * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
-    const double g = c_.dipLog10Re - std::log10(Re);
-    const double dChiDlog10Re = -c_.chiDip * g * std::exp(-0.5 * g * g);
-    return root / s - std::log(in.porosity) * dChiDlog10Re / std::log(10.0);
+    double chi = c_.chiLow;
+    *slope = 0.0;
+    if (Re > 0.0) {
+      const double g = c_.dipLog10Re - std::log10(Re);
+      const double gauss = std::exp(-0.5 * g * g);
+      chi = c_.chiLow - c_.chiDip * gauss;
+      const double dChiDlog10Re = -c_.chiDip * g * gauss;
+      *slope = root / s - std::log(in.porosity) * dChiDlog10Re / std::log(10.0);
+    }
+    return 0.125 * kPi * in.rhoFluid * in.diameter * in.diameter * s * s * std::pow(in.porosity, 1.0 - chi);
   }
 
  private:

@@ -20,7 +20,7 @@ void GrainDrag::begin(const double* s, double* r, const Grain& grain, int stepsS
   if (stepsSummed > 0)
     for (int k = 0; k < 3; ++k) r[DragRecord::LastFx + k] = r[DragRecord::Fx + k] / stepsSummed;
   r[DragRecord::Fx] = r[DragRecord::Fy] = r[DragRecord::Fz] = r[DragRecord::Beta] = 0.0;
-  r[DragRecord::CacheWindow] = -1.0;  // the porosity is new: evaluate the drag law again
+  setWindow(r, 0.0, -1.0);  // the porosity is new: evaluate the drag law again
   if (s[FluidRecord::Cell] == 0.0) {  // not in the fluid: no force, no cost in the DEM steps
     r[DragRecord::Gain] = 0.0;
     for (int k = 0; k < 3; ++k) r[DragRecord::ForceX + k] = r[DragRecord::Bx + k] = 0.0;
@@ -58,18 +58,33 @@ double GrainDrag::beta(const Grain& grain, double n, double slip) const {
 // its implicit lag factor and slip window until the slip leaves the window.
 unsigned GrainDrag::evaluate(const double* s, double* r, const Grain& grain, double slip, double dt) const {
   const double n = s[FluidRecord::Porosity];
-  const double b = beta(grain, n, slip);
+  double slope = 0.0;
+  const double b = law_->betaAndSlope({grain.diameter, rho_, mu_, n, slip}, &slope) * dragFactor(options_.model, n);
   const double k = 0.5 * b * r[DragRecord::Gain] * dt / grain.mass;
   unsigned flags = Evaluated;
   if (particleReynolds({grain.diameter, rho_, mu_, n, slip}) > law_->maxReynolds()) flags |= BeyondLaw;
   double lag = 0.0;
   if (options_.implicit) lag = k / (1.0 + k);
   else if (k > 1.0) flags |= ExplicitUnstable;  // dt beyond 2 m/beta: explicit drag grows
-  r[DragRecord::CacheSlip] = slip;
   r[DragRecord::CacheBeta] = b;
   r[DragRecord::CacheLag] = lag;
-  r[DragRecord::CacheWindow] = window(grain, n, slip, b);
+  setWindow(r, slip, window(grain, n, slip, b, slope));
   return flags;
+}
+
+// The window |slip - CacheSlip| <= CacheWindow as bounds on the squared slip (a negative
+// window: none, evaluate at every step; an infinite one: never again in this sub-cycle).
+void GrainDrag::setWindow(double* r, double slip, double width) {
+  r[DragRecord::CacheSlip] = slip;
+  r[DragRecord::CacheWindow] = width;
+  if (!(width >= 0.0)) {
+    r[DragRecord::CacheSlip2Low] = HUGE_VAL;
+    r[DragRecord::CacheSlip2High] = -HUGE_VAL;
+    return;
+  }
+  const double low = slip - width, high = slip + width;
+  r[DragRecord::CacheSlip2Low] = low > 0.0 ? low * low : -1.0;
+  r[DragRecord::CacheSlip2High] = high * high;  // infinite for an infinite window
 }
 
 // A slip change w moves beta by about beta s w / u, with s = dln(beta)/dln(slip) the law's
@@ -81,7 +96,7 @@ unsigned GrainDrag::evaluate(const double* s, double* r, const Grain& grain, dou
 // larger of its values at both ends of the window (it grows with the slip in the Stokes
 // regime), and a window never spans more than a 20 % change of beta. Negative: evaluate at
 // every step; infinite: beta does not depend on the slip.
-double GrainDrag::window(const Grain& grain, double n, double slip, double b) const {
+double GrainDrag::window(const Grain& grain, double n, double slip, double b, double slopeHere) const {
   if (options_.slipTol <= 0.0) return -1.0;
   const double d = grain.diameter;
   const double floor = 1e-3 * mu_ / (n * rho_ * d);
@@ -95,7 +110,7 @@ double GrainDrag::window(const Grain& grain, double n, double slip, double b) co
     const double w = 0.5 * (-slip + std::sqrt(slip * slip + 4.0 * allowed / perSlip));
     return std::fmin(w, 0.2 * u / sensitivity);
   };
-  const double s0 = std::fabs(law_->slope({d, rho_, mu_, n, u}));
+  const double s0 = std::fabs(u == slip ? slopeHere : law_->slope({d, rho_, mu_, n, u}));
   const double w0 = width(s0);
   if (w0 == HUGE_VAL) return w0;
   return width(std::fmax(s0, std::fabs(law_->slope({d, rho_, mu_, n, u + w0}))));

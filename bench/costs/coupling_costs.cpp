@@ -60,7 +60,8 @@ Particles scatter(int n, Box where, unsigned seed) {
   for (int i = 0; i < n; ++i) {
     p.x[3 * i] = ux(rng); p.x[3 * i + 1] = uy(rng); p.x[3 * i + 2] = uz(rng);
     for (int k = 0; k < 3; ++k) p.v[3 * i + k] = 0.01 * uf(rng);
-    for (int k = 0; k < 4; ++k) p.drag[DragRecord::size * i + k] = 100 * std::abs(uf(rng));
+    for (int k : {DragRecord::Fx, DragRecord::Fy, DragRecord::Fz, DragRecord::Beta})
+      p.drag[DragRecord::size * i + k] = 100 * std::abs(uf(rng));
   }
   return p;
 }

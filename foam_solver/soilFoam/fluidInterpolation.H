@@ -7,7 +7,10 @@ Description
     schemes (couplingProperties: interpolation, e.g. cellPoint): U, n and, for
     model A, grad p, each through interpolation<Type>::New on the fields of
     this coupling step. The adapter calls sample() for each particle on the
-    rank that holds its centre (soilcfd::FluidSampler).
+    rank that holds its centre (soilcfd::FluidSampler). With cellPoint the
+    particle's tetrahedron and weights are found once and serve every field
+    (OpenFOAM's interpolate(position, cell) searches the cell's tetrahedra
+    again for each field).
 
 SourceFiles
     fluidInterpolation.C
@@ -19,6 +22,7 @@ SourceFiles
 
 #include "fvCFD.H"
 #include "interpolation.H"
+#include "interpolationCellPoint.H"
 
 #include "soilcfd/coupling_map.hpp"
 
@@ -32,6 +36,12 @@ class fluidInterpolation
     autoPtr<interpolation<vector>> U_;
     autoPtr<interpolation<scalar>> n_;
     autoPtr<interpolation<vector>> gradP_;
+
+    // The same interpolations when they are cellPoint (else null): one weight for all
+    const polyMesh& mesh_;
+    const interpolationCellPoint<vector>* UcellPoint_;
+    const interpolationCellPoint<scalar>* ncellPoint_;
+    const interpolationCellPoint<vector>* gradPcellPoint_;
 
 public:
 

@@ -61,7 +61,7 @@ struct OneGrain {
         z += dt * v[2];
       }
       double force[3];
-      drag.step(fluid, record, v, dt, true, force, [this] { return grain(); });
+      drag.step<true>(fluid, record, v, dt, force, [this] { return grain(); });
       fz = otherForce() + force[2];
       if (!frozen) v[2] += 0.5 * dt * fz / mass;
       ++steps;

@@ -57,7 +57,9 @@ void expectSerialResults(const std::string& model, const std::string& locate) {
   for (int i = 0; i < kParticles; ++i) {
     const double xi[3] = {ux(rng), uy(rng), uz(rng)};
     const double ri = ur(rng);
-    const double di[DragRecord::size] = {kSteps * uf(rng), kSteps * uf(rng), kSteps * uf(rng), kSteps * std::abs(uf(rng))};
+    double di[DragRecord::size] = {};
+    for (int k : {DragRecord::Fx, DragRecord::Fy, DragRecord::Fz}) di[k] = kSteps * uf(rng);
+    di[DragRecord::Beta] = kSteps * std::abs(uf(rng));
     all.add(xi, ri, di);
     if (i % size == rank) { mine.add(xi, ri, di); ownedIndex.push_back(i); }
   }

@@ -184,9 +184,10 @@ TEST(CouplingMap, MomentumGivenToCellsEqualsMeanDragOnParticlesAndFluidIsSampled
   Vec3 expected{};
   for (int i = 0; i < n; ++i) {
     for (int k = 0; k < 3; ++k) x[3 * i + k] = u(rng);
-    for (int k = 0; k < 4; ++k) drag[DragRecord::size * i + k] = steps * std::abs(f(rng));
+    for (int k : {DragRecord::Fx, DragRecord::Fy, DragRecord::Fz, DragRecord::Beta})
+      drag[DragRecord::size * i + k] = steps * std::abs(f(rng));
     if (loc->locate(load3(&x[3 * i]), -1) >= 0)
-      expected = expected + (1.0 / steps) * load3(&drag[DragRecord::size * i]);
+      expected = expected + (1.0 / steps) * load3(&drag[DragRecord::size * i + DragRecord::Fx]);
   }
   LocalParticles p;
   p.count = n; p.x = x.data(); p.v = v.data(); p.radius = r.data(); p.drag = drag.data();

@@ -23,19 +23,23 @@ struct FluidRecord {
   // CellRank and Cell hold rank+1 and cell+1 of the cell holding the centre; 0 = not in fluid.
 };
 
-// Per particle, the fix's record for the sub-cycle, one contiguous row so that a DEM step
-// reads and writes about two cache lines per grain. The adapter reads the sums (the drag
-// the particle felt, summed over the sub-cycle's DEM steps, and beta summed likewise) and
-// the mean drag of the sub-cycle before (how fast the exchanged force changes:
-// coupling_rates.hpp). The rest is the fix's own, set from the fluid state once per
-// sub-cycle: the fluid velocity less the continuity correction's offset W and its gain,
-// u* - v = W - Gain v (Gain = 0: not in the fluid); the buoyancy force; the slip, beta,
-// implicit lag factor and slip window of the drag law's last evaluation (slip_tol); the
-// last step's fluid force (drag + buoyancy: its drag is ForceX - Bx). Beta is the closure's coefficient
-// (the law's times the formulation's factor) whatever the integration. grain_drag.hpp.
+// Per particle, the fix's record for the sub-cycle: 24 doubles, three cache lines (the fix
+// aligns each row to 64 bytes), laid out by how a DEM step touches them. Line 0 is written at
+// every step: the last step's fluid force (drag + buoyancy: its drag is ForceX - Bx) and the
+// sums the adapter reads (the drag the particle felt and beta, summed over the sub-cycle's
+// DEM steps). Line 1 and the first three of line 2 are read at every step, set from the fluid
+// state once per sub-cycle: the fluid velocity less the continuity correction's offset W and
+// its gain, u* - v = W - Gain v (Gain = 0: not in the fluid); the buoyancy force; beta and
+// the implicit lag factor of the drag law's last evaluation, and its slip window as squared
+// bounds (a step needs no square root unless the law is evaluated again). The rest is read
+// only when the law is evaluated or the fluid state is new: the slip and window of the last
+// evaluation (slip_tol) and the mean drag of the sub-cycle before (how fast the exchanged
+// force changes: coupling_rates.hpp). Beta is the closure's coefficient (the law's times the
+// formulation's factor) whatever the integration. grain_drag.hpp.
 struct DragRecord {
-  enum : int { Fx, Fy, Fz, Beta, Wx, Wy, Wz, Gain, Bx, By, Bz, CacheSlip, CacheBeta, CacheLag,
-               CacheWindow, ForceX, ForceY, ForceZ, LastFx, LastFy, LastFz, size };
+  enum : int { ForceX, ForceY, ForceZ, Fx, Fy, Fz, Beta, Spare,
+               Gain, Wx, Wy, Wz, Bx, By, Bz, CacheLag,
+               CacheBeta, CacheSlip2Low, CacheSlip2High, CacheSlip, CacheWindow, LastFx, LastFy, LastFz, size };
 };
 
 struct LocalParticles {

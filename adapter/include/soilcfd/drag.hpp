@@ -43,6 +43,10 @@ class DragLaw {
   // d ln(beta) / d ln(slip) here: how strongly beta follows the slip (the fix's slip_tol
   // window). Measured with one more evaluation unless the law knows it exactly.
   virtual double slope(const DragInput& in) const;
+  // beta and, in *slope, the slope at the same point: the fix needs both whenever it
+  // evaluates the law. A law whose two share their costly parts (logarithms,
+  // exponentials) says so here; by default the two calls.
+  virtual double betaAndSlope(const DragInput& in, double* slope) const;
   // The particle Reynolds number up to which the law holds (the fix warns beyond it).
   virtual double maxReynolds() const;
 };

@@ -68,11 +68,11 @@ class GrainDrag {
 
   // One DEM step of a grain in the fluid, at velocity `v`: writes drag + buoyancy to
   // `force` (and to the record's last force), and adds the drag to the sums if
-  // `accumulate`. `grain()` gives the Grain, asked for only when the law is evaluated (its
+  // `Accumulate`. `grain()` gives the Grain, asked for only when the law is evaluated (its
   // radius and mass are two more cache lines). Returns Flags.
-  template <class MakeGrain>
-  inline unsigned step(const double* fluid, double* record, const double* v, double dt, bool accumulate,
-                       double force[3], MakeGrain&& grain) const;
+  template <bool Accumulate, class MakeGrain>
+  inline unsigned step(const double* fluid, double* record, const double* v, double dt, double force[3],
+                       MakeGrain&& grain) const;
 
   // Drag coefficient the DEM step uses at this porosity and slip: the law's times the
   // formulation's factor.
@@ -80,7 +80,9 @@ class GrainDrag {
 
  private:
   unsigned evaluate(const double* fluid, double* record, const Grain& grain, double slip, double dt) const;
-  double window(const Grain& grain, double porosity, double slip, double beta) const;
+  // slopeHere: the law's slope at `slip` (evaluated with beta)
+  double window(const Grain& grain, double porosity, double slip, double beta, double slopeHere) const;
+  static void setWindow(double* record, double slip, double width);
 
   std::unique_ptr<DragLaw> law_;
   GrainDragOptions options_;
@@ -89,18 +91,20 @@ class GrainDrag {
   double gravityMagnitude_ = 0.0;
 };
 
-// Hot path, inline: a square root, a few multiplications and the record's cache lines. The
-// last step's drag is its force less its buoyancy (begin() keeps that so).
-template <class MakeGrain>
-inline unsigned GrainDrag::step(const double* fluid, double* r, const double* v, double dt, bool accumulate,
-                                double force[3], MakeGrain&& grain) const {
+// Hot path, inline: a few multiplications and the record's three cache lines; the slip is
+// compared squared with the window's squared bounds, so the square root is taken only when
+// the law is evaluated. The last step's drag is its force less its buoyancy (begin() keeps
+// that so).
+template <bool Accumulate, class MakeGrain>
+inline unsigned GrainDrag::step(const double* fluid, double* r, const double* v, double dt, double force[3],
+                                MakeGrain&& grain) const {
   const double gain = r[DragRecord::Gain];
   double ur[3];
   for (int k = 0; k < 3; ++k) ur[k] = r[DragRecord::Wx + k] - gain * v[k];
-  const double slip = std::sqrt(ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2]);
+  const double slip2 = ur[0] * ur[0] + ur[1] * ur[1] + ur[2] * ur[2];
   unsigned flags = 0;
-  if (!(std::fabs(slip - r[DragRecord::CacheSlip]) <= r[DragRecord::CacheWindow]))
-    flags = evaluate(fluid, r, grain(), slip, dt);
+  if (!(slip2 >= r[DragRecord::CacheSlip2Low] && slip2 <= r[DragRecord::CacheSlip2High]))
+    flags = evaluate(fluid, r, grain(), std::sqrt(slip2), dt);
   const double beta = r[DragRecord::CacheBeta];
   const double lag = r[DragRecord::CacheLag];
   const double now = (1.0 - lag) * beta;
@@ -110,9 +114,9 @@ inline unsigned GrainDrag::step(const double* fluid, double* r, const double* v,
     const double total = fd + buoyancy;
     force[k] = total;
     r[DragRecord::ForceX + k] = total;
-    if (accumulate) r[DragRecord::Fx + k] += fd;
+    if (Accumulate) r[DragRecord::Fx + k] += fd;
   }
-  if (accumulate) r[DragRecord::Beta] += beta;
+  if (Accumulate) r[DragRecord::Beta] += beta;
   return flags;
 }
 
