@@ -196,11 +196,12 @@ expect_refusal 'white space in path' "holds white space, which OpenFOAM's file n
 prepare parallel_on_one_rank "true"
 expect_refusal parallel_on_one_rank "soilFoam -parallel runs on one rank here" "$SOILFOAM" -parallel
 
-# --- a grain lost mid-run (pushed out of the box, LIGGGHTS told to ignore lost atoms): the
-# run stops with its id and last position, and the trajectory written until then stays
+# --- a grain pushed out of the box mid-run (LIGGGHTS told to ignore lost atoms): the fix
+# names it at the reneighbouring where LIGGGHTS would drop it, with its position and speed,
+# and the trajectory written until then stays
 expect_error grain_lost_mid_run \
   "printf 'variable kick equal (time>0.05)*2.0\nfix push all addforce v_kick 0 0\nthermo_modify lost ignore\n' >> $script" \
-  "1 grain was lost by LIGGGHTS between t = 0.05 s" "first: id 1, at (0.021, 0.021," "thermo_modify lost ignore" \
+  "particle 1 left the DEM domain at step" "box x from 0 to 0.042 m" "which no wall holds" \
   && { rows=$(wc -l < "$out/grain_lost_mid_run/results/trajectory.csv")
        if [ "$rows" -gt 400 ]; then echo "ok   grain_lost_mid_run: $rows trajectory rows kept"; passed=$((passed + 1))
        else fail grain_lost_mid_run "trajectory rows lost ($rows)"; fi; }
