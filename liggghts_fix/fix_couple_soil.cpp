@@ -304,8 +304,12 @@ void FixCoupleSoil::apply()
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
   long long coupled = 0, evaluated = 0;
+  double *const records = record[0];  // one block (grow_arrays)
   for (int i = 0; i < nlocal; i++) {
-    double *r = record[i];
+    double *r = records + static_cast<size_t>(i) * DragRecord::size;
+    __builtin_prefetch(r + 8 * DragRecord::size, 1);
+    __builtin_prefetch(r + 8 * DragRecord::size + 8, 0);
+    __builtin_prefetch(r + 8 * DragRecord::size + 16, 0);
     if (!soilcfd::GrainDrag::inFluid(r)) continue;  // its force was zeroed by begin_subcycle
     ++coupled;
     double force[3];
