@@ -16,6 +16,7 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 source "$root/tools/case-functions.sh"
+source "$here/bench-functions.sh"
 end=0.02; repeat=3
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -35,32 +36,7 @@ for ((rep = 1; rep <= repeat; rep++)); do
   run=$out/rep$rep
   "$root/cases/cloud/Allrun" --nxy 36 --n "$n" --k0 "$k0" --end "$end" --out "$run/coupled" > "$run.coupled.log" 2>&1 \
     || { tail "$run.coupled.log"; die "coupled run failed"; }
-  dem="$run/coupled/run/DEM"
-  # the same script without the fix, run standalone for the same number of DEM steps
-  script="$dem/in.demonly"
-  sed -e '/couple\/soil/d' "$dem/in.cloud" > "$script"
-  steps=$($PYTHON - "$run/coupled/parameters.json" "$end" <<'PY'
-import json, sys
-print(round(float(sys.argv[2]) / json.load(open(sys.argv[1]))["dt_dem"]))
-PY
-)
-  echo "run $steps" >> "$script"
-  # The variables exactly as soilFoam hands them to LIGGGHTS: read from the file itself,
-  # not through foamDictionary, which prints six digits (s 0.0005 instead of 0.00049999961
-  # turns the overlapping lattice into one exactly touching, without contact forces:
-  # a DEM-only run a fifth cheaper than the scene it stands for). One argument a line,
-  # the results folder moved to demonly/.
-  mapfile -t vars < <($PYTHON - "$run/coupled/run/CFD/constant/couplingProperties" "$run/coupled" "$run/demonly" <<'PY'
-import re, sys
-text = open(sys.argv[1]).read()
-body = re.search(r"demVariables\s*\{([^}]*)\}", text).group(1)
-for k, v in re.findall(r"(\w+)\s+([^;]+);", body):
-    print("-var", k, v.strip().strip('"').replace(sys.argv[2], sys.argv[3]), sep="\n")
-PY
-)
-  mkdir -p "$run/demonly"
-  (cd "$dem" && mpi_local liggghts -in "$script" -log "$run/demonly/log.liggghts" "${vars[@]}" -var restarted 0 -var restart_file none > "$run.demonly.log" 2>&1) \
-    || { tail "$run.demonly.log"; die "DEM-only run failed"; }
+  dem_only "$run/coupled" "$run/demonly" "$end" 1
 done
 $PYTHON - "$out" "$repeat" "$csvfile" "$n" <<'PY'
 import os, re, sys

@@ -1,0 +1,35 @@
+# Helpers shared by the bench scripts (source it after tools/case-functions.sh).
+
+# dem_only COUPLED_RUN OUT END NP: the coupled cloud run's LIGGGHTS script without the fix
+# couple/soil, run standalone for the DEM steps of END simulated seconds on NP ranks, with
+# the variables exactly as soilFoam handed them (read from couplingProperties itself, not
+# through foamDictionary, which prints six digits: s 0.0005 instead of 0.00049999961 turns
+# the overlapping lattice into one exactly touching, without contact forces: a DEM-only run
+# a fifth cheaper than the scene it stands for). Its log: OUT/log.liggghts.
+dem_only() {
+  local run=$1 dest=$2 end=$3 np=$4
+  local dem="$run/run/DEM" script="$run/run/DEM/in.demonly"
+  sed -e '/couple\/soil/d' "$dem/in.cloud" > "$script"
+  local steps
+  steps=$($PYTHON - "$run/parameters.json" "$end" <<'PY'
+import json, sys
+print(round(float(sys.argv[2]) / json.load(open(sys.argv[1]))["dt_dem"]))
+PY
+)
+  echo "run $steps" >> "$script"
+  local vars
+  mapfile -t vars < <($PYTHON - "$run/run/CFD/constant/couplingProperties" "$run" "$dest" <<'PY'
+import re, sys
+text = open(sys.argv[1]).read()
+body = re.search(r"demVariables\s*\{([^}]*)\}", text).group(1)
+for k, v in re.findall(r"(\w+)\s+([^;]+);", body):
+    print("-var", k, v.strip().strip('"').replace(sys.argv[2], sys.argv[3]), sep="\n")
+PY
+)
+  mkdir -p "$dest"
+  local launch=(mpi_local)
+  [ "$np" -gt 1 ] && launch=(mpi_run "$np")
+  (cd "$dem" && "${launch[@]}" liggghts -in "$script" -log "$dest/log.liggghts" "${vars[@]}" \
+     -var restarted 0 -var restart_file none > "$dest/stdout.log" 2>&1) \
+    || { tail "$dest/stdout.log"; die "DEM-only run failed; log: $dest/log.liggghts"; }
+}
