@@ -6,8 +6,8 @@
 Per scene: the fastest coupled run (soilFoam's total) and the fastest LIGGGHTS-alone run
 (its loop time) on 1 and 2 ranks, their speed-ups and the ratio of the two (the coupling's
 own parallel efficiency; the goal is >= 0.95). The 2-rank coupled run's own figures, per
-coupling step and rank: the coupling's work (locate, void fraction, forces, exchange: the
-breakdown's phases), the neighbour messages and bytes (the 'exchange:' lines). The model
+coupling step and rank: the coupling's work (the fix's drag at every DEM step, locate, void
+fraction, forces, exchange: the breakdown's phases), the neighbour messages and bytes (the 'exchange:' lines). The model
 of the coupling's time per coupling step at P ranks, weak scaling at the 2-rank run's
 grains per rank, 3D cuts (each rank up to 26 neighbours: 6 faces carry the bytes measured
 across the one face of the 2-rank cut, every neighbour the measured messages per
@@ -35,7 +35,8 @@ def coupled(path):
     traffic = [tuple(map(float, m)) for m in re.findall(
         r"exchange: (\d+) neighbour ranks, \d+ neighbourhood updates, ([0-9.e+-]+) messages and ([0-9.e+-]+) kB sent per step",
         log)]
-    return dict(total=phase("total"), work=sum(phase(k) for k in ("locate", "void fraction", "forces", "exchange")),
+    fix = float(re.search(r"the fix's drag at every step ([0-9.]+) s", log).group(1))
+    return dict(total=phase("total"), work=fix + sum(phase(k) for k in ("locate", "void fraction", "forces", "exchange")),
                 steps=int(re.search(r"Coupled (\d+) CFD steps", log).group(1)), traffic=traffic)
 
 
