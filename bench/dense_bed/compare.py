@@ -41,8 +41,9 @@ def soilfoam_run(path):
     p = [(r[0], RHO_F * r[1]) for r in foam_results.function_object(cfd, "inletPressure", "surfaceFieldValue.dat")]
     rows = list(csv.DictReader(open(os.path.join(path, "beads.csv"))))
     height = [(float(r["t"]), float(r["z_centre"])) for r in rows]
-    every = int(re.search(r"x (\d+) steps = deltaT", log).group(1))
-    return dict(code="soilFoam", every=every, total=total, parts={"DEM (LIGGGHTS)": dem, "fluid solve": fluid,
+    m = re.search(r"dt_DEM ([0-9.e+-]+) s x (\d+) steps = deltaT", log)
+    dt, every = float(m.group(1)), int(m.group(2))
+    return dict(code="soilFoam", every=every, dt=dt, total=total, parts={"DEM (LIGGGHTS)": dem, "fluid solve": fluid,
                 "coupling": coupling, "other": total - dem - fluid - coupling}, p=p, height=sample(height),
                 beads=int(rows[-1]["beads"]))
 
@@ -144,6 +145,12 @@ def main():
         summary["cfd_step_30_vs_3"] = dict(
             dp_rms_difference_over_weight=rms_difference(on_grid(a["p"], end), on_grid(c["p"], end)) / WEIGHT_PER_AREA,
             height_rms_difference_m=rms_difference(a["height"], c["height"]), wall_ratio=c["wall"] / a["wall"])
+    if soil and "soilfoam_finest" in by:
+        a, c = soil[0], by["soilfoam_finest"]
+        summary["dem_step_finest"] = dict(
+            dem_step_s=c["dt"], dp_rms_difference_over_weight=rms_difference(on_grid(a["p"], end), on_grid(c["p"], end)) / WEIGHT_PER_AREA,
+            height_rms_difference_m=rms_difference(a["height"], c["height"]), wall_ratio=c["wall"] / a["wall"],
+            dpmfoam_wall_over_this=[d["wall"] / c["wall"] for d in dpm])
     if len(soil) > 1:
         summary["soilfoam_repeat"] = dict(height_rms_difference_m=rms_difference(soil[0]["height"], soil[1]["height"]))
     json.dump(summary, open(os.path.join(out, "summary.json"), "w"), indent=1)
@@ -166,7 +173,7 @@ def main():
               + ", ".join(f"{k} {v:.0f} s" for k, v in r["parts"].items()))
     if ratios:
         print("  DPMFoam / soilFoam wall time, pair by pair: " + ", ".join(f"{x:.1f}" for x in ratios))
-    for key in ("between_codes", "cfd_step_30_vs_3", "soilfoam_repeat"):
+    for key in ("between_codes", "cfd_step_30_vs_3", "dem_step_finest", "soilfoam_repeat"):
         if key in summary:
             print(f"  {key}: " + ", ".join(f"{k} {v:.4g}" for k, v in summary[key].items()))
     plot(runs, end, ratios)
@@ -179,11 +186,12 @@ def plot(runs, end, ratios):
     fig, ax = plt.subplots(1, 3, figsize=(14, 4.2))
     style = {"soilFoam": "b", "DPMFoam": "r"}
     for r in runs:
-        lab = f"{r['code']}" + (f" (CFD step {r['every']} DEM steps)" if r["every"] else " (its tutorial's settings)")
-        ls = "--" if r["every"] == 3 else "-"
+        lab = f"{r['code']}" + (f" (DEM step {1e6 * r['dt']:.2f} us, CFD step {r['every']} of them)" if r["every"]
+                                else " (its tutorial's settings)")
+        ls = "--" if r["every"] == 3 else (":" if r["name"] == "soilfoam_finest" else "-")
         grid = on_grid(r["p"], end)
         ax[0].plot([(k + 0.5) * 1e-3 for k in sorted(grid)], [grid[k] / WEIGHT_PER_AREA for k in sorted(grid)],
-                   style[r["code"]] + ls, lw=0.8, label=lab + " " + r["name"][-1])
+                   style[r["code"]] + ls, lw=0.8, label=lab + ", " + r["name"])
         ks = sorted(r["height"])
         ax[1].plot([STEP * k for k in ks], [1e3 * r["height"][k] for k in ks], style[r["code"]] + ls + ".", lw=0.8, ms=3)
     ax[0].axhline(1.0, color="k", lw=0.6)
