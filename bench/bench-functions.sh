@@ -33,3 +33,21 @@ PY
      -var restarted 0 -var restart_file none > "$dest/stdout.log" 2>&1) \
     || { tail "$dest/stdout.log"; die "DEM-only run failed; log: $dest/log.liggghts"; }
 }
+
+# end_and_repeat_options HELP_LINES ARGS...: the cloud benches' options, --end T (simulated
+# time per run, default 0.02 s = 40 couplings) and --repeat R (runs of each kind, default
+# 3; the fastest counts), into $end and $repeat; -h prints the calling script's lines
+# HELP_LINES (sed range, e.g. 2,14).
+end_and_repeat_options() {
+  local help=$1; shift
+  end=0.02; repeat=3
+  while [ $# -gt 0 ]; do
+    case "$1" in
+      --end) opt_number end '> 0' 'simulated time per run in s' "$@"; shift ;;
+      --repeat) opt_int repeat '>= 1' 'runs of each kind' "$@"; shift ;;
+      -h|--help) sed -n "${help}p" "$0"; exit 0 ;;
+      *) unknown_option "$1" "--end T, --repeat R" ;;
+    esac
+    shift
+  done
+}

@@ -5,12 +5,15 @@
 # a column of 15 x 150 x 450 mm (2 x 30 x 90 cells) with air entering the bottom at a
 # superficial 1.875 m/s (Ergun / Wen-Yu drag; Hertzian spring-slider-dashpot contacts).
 #   DPMFoam:  bench/dense_bed/dpmfoam, the tutorial's settings (CFD step 2e-5 s, collisions
-#             sub-cycled inside it: 3 sub-steps of 6.67e-6 s in this scene)
+#             sub-cycled inside it, 2 to 5 sub-steps as the beads speed up)
 #   soilFoam: bench/dense_bed/soilfoam, one grain per parcel, the same beads, mesh, air,
 #             drag law (gidaspow), contact law (DEM/materials.liggghts), DEM step (6.67e-6 s)
 #             and end time; the CFD step every x the DEM step (default 30: 2e-4 s)
-# The runs alternate soilFoam, DPMFoam, soilFoam, ... (this machine's speed drifts); then one
-# soilFoam run with DPMFoam's CFD step (every 3), to show what the longer CFD step changes.
+# The runs alternate soilFoam, DPMFoam, soilFoam, ... (this machine's speed drifts); then two
+# soilFoam runs: one with DPMFoam's CFD step (every 3), to show what the longer CFD step
+# changes, and one with DPMFoam's smallest collision sub-step as the DEM step (DPMFoam
+# shortens its sub-step as the beads speed up: 2e-5 s / the most sub-cycles of its log),
+# the CFD step kept at 2e-4 s.
 # Each run's folder is kept with a 'done' mark; a stopped bench resumes, skipping the runs
 # done. bench/dense_bed/compare.py compares wall time per simulated second (and where each
 # spends it: soilFoam's own breakdown, DPMFoam's profiling), the pressure drop over the bed
@@ -35,7 +38,7 @@ while [ $# -gt 0 ]; do
   shift
 done
 scene=$here/dense_bed
-dt=$(calc '2e-5 / 3')        # DPMFoam's collision sub-step here (its log: 3 move-collide subCycles)
+dt=$(calc '2e-5 / 3')        # DPMFoam's collision sub-step over its first 0.03 s (3 move-collide subCycles)
 write=$(calc 'min(0.01, end)' end="$end")   # both codes write (and the analysis samples) every 0.01 s
 ensure_built
 mkdir -p "$out"
@@ -46,8 +49,8 @@ settings="end=$end every=$every"
   rm -rf "$out"/soilfoam_* "$out"/dpmfoam_*; }
 echo "$settings" > "$out/settings"
 
-run_soilfoam() {  # NAME EVERY
-  local dir=$out/$1 n=$2
+run_soilfoam() {  # NAME EVERY [DT]
+  local dir=$out/$1 n=$2 dt=${3:-$dt}
   [ -f "$dir/done" ] && { echo "dense_bed: $1 done before; kept"; return; }
   fresh_run_dir "$scene/soilfoam" "$dir"
   $PYTHON "$scene/make_scene.py" data "$dir/DEM/scene.data"
@@ -83,4 +86,8 @@ for ((k = 1; k <= pairs; k++)); do
   run_dpmfoam "dpmfoam_$k"
 done
 run_soilfoam soilfoam_every3 3
+most=$(grep -o '[0-9]* move-collide subCycles' "$out/dpmfoam_1/log.DPMFoam" | awk '$1 > m { m = $1 } END { print m + 0 }')
+[ "$most" -ge 1 ] || die "no collision sub-cycles in $out/dpmfoam_1/log.DPMFoam"
+fine=$(calc '2e-5 / m' m="$most")
+run_soilfoam soilfoam_finest "$(calc 'round(2e-4 / f)' f="$fine")" "$fine"
 $PYTHON "$scene/compare.py" "$out" --results "$here/results/dense_bed.csv"

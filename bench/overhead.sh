@@ -17,15 +17,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 source "$root/tools/case-functions.sh"
 source "$here/bench-functions.sh"
-end=0.02; repeat=3
-while [ $# -gt 0 ]; do
-  case "$1" in
-    --end) opt_number end '> 0' 'simulated time per run in s' "$@"; shift ;;
-    --repeat) opt_int repeat '>= 1' 'runs of each kind' "$@"; shift ;;
-    *) unknown_option "$1" "--end T, --repeat R" ;;
-  esac
-  shift
-done
+end_and_repeat_options 2,14 "$@"
 csvfile=$here/results/overhead.csv
 rm -f "$csvfile"
 for scene in "0.9 23" "0.4764 0"; do
