@@ -175,7 +175,8 @@ def main():
         print("  DPMFoam / soilFoam wall time, pair by pair: " + ", ".join(f"{x:.1f}" for x in ratios))
     for key in ("between_codes", "cfd_step_30_vs_3", "dem_step_finest", "soilfoam_repeat"):
         if key in summary:
-            print(f"  {key}: " + ", ".join(f"{k} {v:.4g}" for k, v in summary[key].items()))
+            show = lambda v: ", ".join(f"{x:.4g}" for x in v) if isinstance(v, list) else f"{v:.4g}"
+            print(f"  {key}: " + ", ".join(f"{k} {show(v)}" for k, v in summary[key].items()))
     plot(runs, end, ratios)
 
 
