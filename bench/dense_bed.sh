@@ -5,7 +5,7 @@
 # a column of 15 x 150 x 450 mm (2 x 30 x 90 cells) with air entering the bottom at a
 # superficial 1.875 m/s (Ergun / Wen-Yu drag; Hertzian spring-slider-dashpot contacts).
 #   DPMFoam:  bench/dense_bed/dpmfoam, the tutorial's settings (CFD step 2e-5 s, collisions
-#             sub-cycled inside it, 2 to 5 sub-steps as the beads speed up)
+#             sub-cycled inside it, 2 to 6 sub-steps as the beads speed up)
 #   soilFoam: bench/dense_bed/soilfoam, one grain per parcel, the same beads, mesh, air,
 #             drag law (gidaspow), contact law (DEM/materials.liggghts), DEM step (6.67e-6 s)
 #             and end time; the CFD step every x the DEM step (default 30: 2e-4 s)
@@ -73,7 +73,7 @@ run_dpmfoam() {  # NAME
   $PYTHON "$scene/make_scene.py" positions "$dir/constant/kinematicCloudPositions"
   set_entry "$dir/system/controlDict" endTime "$end"
   set_entry "$dir/system/controlDict" writeInterval "$write"
-  echo "dense_bed: $1: DPMFoam, $end s (about 4.4 h per simulated second here)"
+  echo "dense_bed: $1: DPMFoam, $end s (about 9.5 h per simulated second here)"
   (cd "$dir" && blockMesh > log.blockMesh 2>&1) || die "blockMesh failed in $dir"
   local start; start=$(date +%s.%N)
   (cd "$dir" && DPMFoam > log.DPMFoam 2>&1) || { tail -20 "$dir/log.DPMFoam"; die "DPMFoam run $1 failed; log: $dir/log.DPMFoam"; }

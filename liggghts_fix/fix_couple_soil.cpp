@@ -339,7 +339,8 @@ void FixCoupleSoil::grow_arrays(int nmax)
   double *block = static_cast<double *>(aligned_alloc(64, bytes));
   if (!block) error->one(HERE, (command_ + ": out of memory for the particles' drag records").c_str());
   if (record) {
-    memcpy(block, record[0], static_cast<size_t>(record_rows) * DragRecord::size * sizeof(double));
+    const int kept = record_rows < nmax ? record_rows : nmax;
+    memcpy(block, record[0], static_cast<size_t>(kept) * DragRecord::size * sizeof(double));
     free(record[0]);
   }
   record = static_cast<double **>(memory->srealloc(record, sizeof(double *) * (nmax > 0 ? nmax : 1), "couple/soil:record"));

@@ -36,40 +36,51 @@ class DiFelice final : public DragLaw {
  public:
   explicit DiFelice(const Settings& s) : c_(diFeliceCoefficients(s)) {}
 
-  double beta(const DragInput& in) const override {
-    double unused;
-    return betaAndSlope(in, &unused);
-  }
-
-  double slope(const DragInput& in) const override {
-    double s;
-    betaAndSlope(in, &s);
-    return s;
-  }
-
-  // beta: C_d |u_r| rewritten as (a sqrt|u_r| + b sqrt(mu/(n rho d)))^2 so that it stays
-  // finite (Stokes-like) as the slip goes to zero instead of dividing 0 by 0.
-  // slope: d ln beta / d ln u = 2 d ln s / d ln u - ln(n) d chi / d ln Re, with
-  // d ln s / d ln u = (a/2) sqrt(u) / s and d chi / d log10 Re = -dip g exp(-g^2/2),
-  // g = c - log10 Re. The two share the square roots, the logarithm of Re and the
-  // exponential of chi: beta and its slope together cost one logarithm more than beta.
+  double beta(const DragInput& in) const override { return betaOf(in, shared(in)); }
+  double slope(const DragInput& in) const override { return slopeOf(in, shared(in)); }
   double betaAndSlope(const DragInput& in, double* slope) const override {
-    const double Re = particleReynolds(in);
-    const double root = c_.cdA * std::sqrt(in.slip);
-    const double s = root + c_.cdB * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
-    double chi = c_.chiLow;
-    *slope = 0.0;
-    if (Re > 0.0) {
-      const double g = c_.dipLog10Re - std::log10(Re);
-      const double gauss = std::exp(-0.5 * g * g);
-      chi = c_.chiLow - c_.chiDip * gauss;
-      const double dChiDlog10Re = -c_.chiDip * g * gauss;
-      *slope = root / s - std::log(in.porosity) * dChiDlog10Re / std::log(10.0);
-    }
-    return 0.125 * kPi * in.rhoFluid * in.diameter * in.diameter * s * s * std::pow(in.porosity, 1.0 - chi);
+    const Shared p = shared(in);
+    *slope = slopeOf(in, p);
+    return betaOf(in, p);
   }
 
  private:
+  // What beta and its slope share: the square roots, the logarithm of Re and the
+  // exponential of chi (so the fix, which needs both, pays one log10 and one exp).
+  struct Shared {
+    double root, s;       // a sqrt|u_r| and a sqrt|u_r| + b sqrt(mu/(n rho d))
+    bool flowing;         // Re_p > 0
+    double g, gauss;      // c - log10 Re_p and exp(-g^2/2)
+  };
+
+  Shared shared(const DragInput& in) const {
+    const double Re = particleReynolds(in);
+    Shared p{};
+    p.root = c_.cdA * std::sqrt(in.slip);
+    p.s = p.root + c_.cdB * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
+    p.flowing = Re > 0.0;
+    if (p.flowing) {
+      p.g = c_.dipLog10Re - std::log10(Re);
+      p.gauss = std::exp(-0.5 * p.g * p.g);
+    }
+    return p;
+  }
+
+  // C_d |u_r| rewritten as s^2 = (a sqrt|u_r| + b sqrt(mu/(n rho d)))^2 so that it stays
+  // finite (Stokes-like) as the slip goes to zero instead of dividing 0 by 0.
+  double betaOf(const DragInput& in, const Shared& p) const {
+    const double chi = p.flowing ? c_.chiLow - c_.chiDip * p.gauss : c_.chiLow;
+    return 0.125 * kPi * in.rhoFluid * in.diameter * in.diameter * p.s * p.s * std::pow(in.porosity, 1.0 - chi);
+  }
+
+  // d ln beta / d ln u = 2 d ln s / d ln u - ln(n) d chi / d ln Re, with
+  // d ln s / d ln u = (a/2) sqrt(u) / s and d chi / d log10 Re = -dip g exp(-g^2/2).
+  double slopeOf(const DragInput& in, const Shared& p) const {
+    if (!p.flowing) return 0.0;
+    const double dChiDlog10Re = -c_.chiDip * p.g * p.gauss;
+    return p.root / p.s - std::log(in.porosity) * dChiDlog10Re / std::log(10.0);
+  }
+
   DiFeliceCoefficients c_;
 };
 

@@ -39,34 +39,24 @@ void Foam::fluidInterpolation::sample
 {
     const point p(x.x, x.y, x.z);
     const bool wantGradP = gradP && gradP_.valid();
+    vector u, g(Zero);
     if (UcellPoint_ && ncellPoint_ && (!wantGradP || gradPcellPoint_))
     {
         const cellPointWeight w(mesh_, p, cell);
-        const vector u = UcellPoint_->interpolate(w);
-        U[0] = u.x();
-        U[1] = u.y();
-        U[2] = u.z();
+        u = UcellPoint_->interpolate(w);
         porosity = ncellPoint_->interpolate(w);
-        if (wantGradP)
-        {
-            const vector g = gradPcellPoint_->interpolate(w);
-            gradP[0] = g.x();
-            gradP[1] = g.y();
-            gradP[2] = g.z();
-        }
-        return;
+        if (wantGradP) g = gradPcellPoint_->interpolate(w);
     }
-    const vector u = U_->interpolate(p, cell);
-    U[0] = u.x();
-    U[1] = u.y();
-    U[2] = u.z();
-    porosity = n_->interpolate(p, cell);
-    if (wantGradP)
+    else
     {
-        const vector g = gradP_->interpolate(p, cell);
-        gradP[0] = g.x();
-        gradP[1] = g.y();
-        gradP[2] = g.z();
+        u = U_->interpolate(p, cell);
+        porosity = n_->interpolate(p, cell);
+        if (wantGradP) g = gradP_->interpolate(p, cell);
+    }
+    for (direction k = 0; k < vector::nComponents; ++k)
+    {
+        U[k] = u[k];
+        if (wantGradP) gradP[k] = g[k];
     }
 }
 
