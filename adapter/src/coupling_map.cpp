@@ -249,10 +249,16 @@ void CouplingMap::checkConservation() {
 void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells, Timers& timers) {
   {
     Timers::Scope t(timers, Phase::Exchange);
+    stepStart_ = traffic_;
+    stepStart_.messages = exchange_.messagesSent();
+    stepStart_.doubles = exchange_.doublesSent();
     computeReach(local);
     if (size_ > 1) updateNeighbourhood();
     sortToRanks(local);
     receive();
+    step_.own = local.count;
+    step_.sent = traffic_.sent - stepStart_.sent;
+    step_.received = static_cast<long long>(items_.size()) - (traffic_.inPlace - stepStart_.inPlace);
   }
   {
     Timers::Scope t(timers, Phase::Locate);
@@ -322,6 +328,10 @@ void CouplingMap::sampleFluid(const FluidFields& fields, LocalParticles& local, 
     }
     traffic_.messages = exchange_.messagesSent();
     traffic_.doubles = exchange_.doublesSent();
+    step_.neighbours = nb;
+    step_.messages = traffic_.messages - stepStart_.messages;
+    step_.doubles = traffic_.doubles - stepStart_.doubles;
+    step_.bound = step_.sent * (Sent::size + Scale::size) + step_.received * (Reply::size + 1 + FluidRecord::size);
   }
 }
 

@@ -69,6 +69,33 @@ void Foam::couplingReport::reportCouplingCost(const scalar wallSeconds) const
 
 // * * * * * * * * * * * * * * * Member Functions  * * * * * * * * * * * * * //
 
+void Foam::couplingReport::logTraffic(const soilcfd::StepTraffic& s)
+{
+    // Per rank, in its own processor folder: a rank's traffic, its neighbours and
+    // particles show together, and no rank waits for another to write them.
+    const Time& runTime = mesh_.time();
+    if (!trafficLog_.valid())
+    {
+        trafficLog_.reset
+        (
+            new OFstream
+            (
+                runTime.path()
+               /("exchange_" + runTime.timeName(runTime.startTime().value()) + ".csv")
+            )
+        );
+        trafficLog_()
+            << "t,neighbours,messages,doubles,doubles_bound,particles_sent,"
+               "particles_received,particles_own" << nl;
+    }
+    trafficLog_().precision(12);
+    trafficLog_()
+        << runTime.value() << ',' << s.neighbours << ',' << label(s.messages) << ','
+        << label(s.doubles) << ',' << label(s.bound) << ',' << label(s.sent) << ','
+        << label(s.received) << ',' << label(s.own) << nl;
+}
+
+
 void Foam::couplingReport::logStep
 (
     const soilcfd::CouplingDecision& d,
@@ -79,6 +106,10 @@ void Foam::couplingReport::logStep
 {
     const scalar nMin = gMin(n.primitiveField());
     const scalar nMax = gMax(n.primitiveField());
+    if (Pstream::parRun())
+    {
+        logTraffic(map.lastStep());
+    }
     if (Pstream::master())
     {
         // What the exchange saw, against the DEM's own count: with a mesh that covers

@@ -39,6 +39,10 @@ class couplingReport
         //- coupling_<start>.csv: one row per CFD step (master)
         autoPtr<OFstream> log_;
 
+        //- Each rank's exchange traffic per coupling step (parallel runs):
+        //  processorN/exchange_<start time>.csv
+        autoPtr<OFstream> trafficLog_;
+
         //- CFD steps coupled by this run
         label steps_;
 
@@ -50,6 +54,9 @@ class couplingReport
 
         //- The per-step drag's and the exchange's cost against the rest
         void reportCouplingCost(const scalar wallSeconds) const;
+
+        //- One row of this rank's exchange_<start>.csv
+        void logTraffic(const soilcfd::StepTraffic& s);
 
 
 public:

@@ -6,6 +6,11 @@
 # and the volume it maps to the cells equals that of those grains (to 1e-9; the exchange
 # itself stops the run on a mismatch). Insertion depends on LIGGGHTS' decomposition, so
 # runs on different rank counts are different piles of grains: each is checked on its own.
+# In parallel, each rank's traffic at every coupling step (processorN/exchange_0.csv) stays
+# within what the protocol allows for the particles it sent and received (their records,
+# shares, scales and fluid states: CouplingMap's StepTraffic), at most one message per
+# neighbour and round, and the neighbours are other ranks: the traffic follows the
+# particles at the cuts, whatever the churn.
 set -euo pipefail
 out=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -27,5 +32,22 @@ if bad:
     sys.exit(f"FAIL: first mismatch {bad[0]}")
 if not (max(counts) > counts[0] and counts[-1] < max(counts)):
     sys.exit("FAIL: the run did not both insert and delete grains")
+ranks = sorted(glob.glob(d + "/run/CFD/processor*/exchange_0.csv"))
+if par["ranks"] > 1 and len(ranks) != par["ranks"]:
+    sys.exit(f"FAIL: {len(ranks)} exchange_0.csv files for {par['ranks']} ranks")
+ROUNDS = 4
+for f in ranks:
+    steps = list(csv.DictReader(open(f)))
+    assert len(steps) == len(rows), (f, len(steps), len(rows))
+    n = lambda s, k: int(s[k])
+    over = [s for s in steps if n(s, "doubles") > n(s, "doubles_bound")
+            or n(s, "messages") > ROUNDS * n(s, "neighbours") or n(s, "neighbours") > par["ranks"] - 1]
+    kb = [8e-3 * n(s, "doubles") for s in steps]
+    print(f"  {f.split('/')[-2]}: neighbours {max(n(s, 'neighbours') for s in steps)}, "
+          f"kB per step {sum(kb) / len(kb):.1f} mean / {max(kb):.1f} most, particles sent per step "
+          f"{max(n(s, 'particles_sent') for s in steps)} most (own {max(n(s, 'particles_own') for s in steps)} most); "
+          f"steps beyond the protocol's bound: {len(over)}")
+    if over:
+        sys.exit(f"FAIL: {f}: {over[0]}")
 PY
 done

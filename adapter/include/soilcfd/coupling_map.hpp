@@ -68,6 +68,23 @@ struct ExchangeTraffic {
   long long sent = 0;           // particle-steps sent to another rank (copies)
 };
 
+// What the exchange did on this rank in the last coupling step (mapParticles then
+// sampleFluid; parallel runs only), and the most the protocol may send for its counts: a
+// particle sent carries its record and, if several ranks see it, its owner's scale; a
+// particle received is answered with its shares (if several ranks see it) and its fluid
+// state (if its centre is here). Nothing else travels, so the traffic follows the particles
+// near this rank's cut, not the number of ranks or of particles elsewhere.
+struct StepTraffic {
+  int neighbours = 0;        // neighbour ranks
+  long long messages = 0;    // non-empty messages sent (at most one per neighbour and round)
+  long long doubles = 0;     // doubles sent
+  long long bound = 0;       // the most doubles the protocol may send for these counts
+  long long sent = 0;        // particle copies sent
+  long long received = 0;    // particle copies received
+  long long own = 0;         // this rank's particles
+  static constexpr int rounds = 4;  // exchanges per coupling step
+};
+
 class CouplingMap {
  public:
   CouplingMap(const CellLocator& locator, const VoidFractionModel& model, MPI_Comm comm);
@@ -80,6 +97,7 @@ class CouplingMap {
   // Their volume as mapped to the cells, over all ranks [m^3].
   double volumeInCells() const { return volumeInCells_; }
   const ExchangeTraffic& traffic() const { return traffic_; }
+  const StepTraffic& lastStep() const { return step_; }
 
  private:
   // A particle this rank's cells see: one of its own, or one received from a neighbour.
@@ -134,6 +152,8 @@ class CouplingMap {
   double volumeInCells_ = 0.0;
   double deposited_ = 0.0;  // volume deposited in this rank's cells at the last step
   ExchangeTraffic traffic_;
+  StepTraffic step_;
+  ExchangeTraffic stepStart_;  // the totals when the step began
 };
 
 }  // namespace soilcfd
