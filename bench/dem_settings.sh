@@ -89,14 +89,16 @@ PY
 }
 
 # shadow_tree SCENE VARIANT: a tree that is this checkout but for the case's folder, a copy
-# with the variant's speed.liggghts (the Allrun finds tools/ and build/ beside it).
+# with the variant's speed.liggghts (the Allrun finds tools/, build/ and the other cases,
+# whose scripts it may share, beside it).
 shadow_tree() {
   local scene=$1 variant=$2 case=${1%%-*}
   local tree=$out/trees/$scene-$variant
   rm -rf "$tree"; mkdir -p "$tree/cases"
   local entry
-  for entry in "$root"/*; do
-    [ "$(basename "$entry")" = cases ] || ln -s "$entry" "$tree/$(basename "$entry")"
+  for entry in "$root"/* "$root"/cases/*; do
+    [ "$entry" = "$root/cases" ] || [ "$entry" = "$root/cases/$case" ] \
+      || ln -s "$entry" "$tree/${entry#"$root"/}"
   done
   (cd "$root/cases" && tar --exclude="$case/results*" -cf - "$case") | tar -C "$tree/cases" -xf -
   speed_file "$root/cases/$case/DEM/speed.liggghts" "$variant" "${scene_dmax[$scene]}" \
