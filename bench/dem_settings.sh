@@ -5,7 +5,9 @@
 # size of the neighbour search (a quarter of and the whole pair cut-off d_max + skin, against
 # LIGGGHTS' half). The variants of a case alternate, R rounds, each round in another order;
 # per round each variant's time over the current one's, the median of the rounds counting.
-# Two times per run: the whole process (the Allrun: the case as its user waits for it) and
+# Three times per run: the whole process (the Allrun: the case as its user waits for it),
+# its processor time (user + system of the Allrun and all it started: what the case costs
+# when other work shares the cores, which inflates the wall times but not this) and
 # LIGGGHTS' own loops (the sum of its 'Loop time' lines, coupled and standalone).
 # Settings left out, and why (docs/validation/dem-settings.md): newton pair on (LIGGGHTS
 # refuses it with shear history, which every case has), a check less often than every step
@@ -107,7 +109,12 @@ shadow_tree() {
 }
 
 csv_runs=$out/runs.csv
-[ -f "$csv_runs" ] || echo "scene,variant,round,wall_s,liggghts_s" > "$csv_runs"
+header="scene,variant,round,wall_s,liggghts_s,cpu_s"
+if [ ! -f "$csv_runs" ]; then
+  echo "$header" > "$csv_runs"
+elif [ "$(head -1 "$csv_runs")" = "scene,variant,round,wall_s,liggghts_s" ]; then
+  sed -i -e "1s/.*/$header/" -e '2,$s/$/,/' "$csv_runs"     # runs of the first version: no cpu_s
+fi
 for scene in "${scene_list[@]}"; do
   declare -A case_dir=()
   for v in "${variant_list[@]}"; do case_dir[$v]=$(shadow_tree "$scene" "$v"); done
@@ -119,14 +126,14 @@ for scene in "${scene_list[@]}"; do
       run=$out/runs/$scene/$v/round$round
       rm -rf "$run"; mkdir -p "$(dirname "$run")"
       echo "dem_settings: $scene, $v, round $round of $repeat"
-      start=$(date +%s.%N)
       # shellcheck disable=SC2086
-      SOILCFD_SKIP_BUILD=1 "${case_dir[$v]}/Allrun" ${scene_args[$scene]} --out "$run" > "$run.log" 2>&1 \
+      SOILCFD_SKIP_BUILD=1 /usr/bin/time -f '%e %U %S' -o "$run.time" \
+        "${case_dir[$v]}/Allrun" ${scene_args[$scene]} --out "$run" > "$run.log" 2>&1 \
         || { tail "$run.log"; die "$scene with $v failed: $run.log"; }
-      wall=$(elapsed "$start" 3)
+      read -r wall user system < <(tail -1 "$run.time")
       loops=$(find "$run" -name 'log.*' -type f -exec grep -h '^Loop time of' {} + \
               | awk '{s += $4} END {printf "%.3f", s}')
-      echo "$scene,$v,$round,$wall,$loops" >> "$csv_runs"
+      echo "$scene,$v,$round,$wall,$loops,$(calc 'round(u + s, 3)' u="$user" s="$system")" >> "$csv_runs"
     done
   done
   unset case_dir
