@@ -8,7 +8,8 @@
 # part of a bead outside the mesh is not in any cell) and with `centre` (a bead's whole
 # volume in the cell of its centre, as DPMFoam counts it). Their pressure drops against time
 # beside the bench's own soilFoam and DPMFoam runs (OUT of bench/dense_bed.sh).
-#   bench/dense_bed/overhang.sh OUT    -> OUT/soilfoam_overhang_{trilinear,centre}/, OUT/overhang.csv
+#   bench/dense_bed/overhang.sh OUT    -> OUT/soilfoam_overhang_{trilinear,centre}/,
+#                                         bench/results/dense_bed_overhang.csv
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -40,11 +41,11 @@ if [ ! -f "$dir/done" ]; then
   elapsed "$start" > "$dir/done"
 fi
 done
-$PYTHON - "$here" "$out" <<'PY'
+$PYTHON - "$here" "$out" "$here/../results/dense_bed_overhang.csv" <<'PY'
 import sys
 sys.path.insert(0, sys.argv[1])
 import compare
-out = sys.argv[2]
+out, csv_path = sys.argv[2], sys.argv[3]
 runs = {"soilFoam (walls)": compare.soilfoam_run(f"{out}/soilfoam_1"),
         "soilFoam (overhang, trilinear)": compare.soilfoam_run(f"{out}/soilfoam_overhang_trilinear"),
         "soilFoam (overhang, centre)": compare.soilfoam_run(f"{out}/soilfoam_overhang_centre"),
@@ -53,11 +54,11 @@ times = [0.02, 0.05, 0.08, 0.10, 0.12, 0.15, 0.20]
 def at(p, t):
     near = [v for s, v in p if abs(s - t) <= 2.5e-3]
     return sum(near) / len(near) / compare.WEIGHT_PER_AREA if near else float("nan")
-with open(f"{out}/overhang.csv", "w") as f:
+with open(csv_path, "w") as f:
     f.write("run," + ",".join(f"dp_over_weight_t{t}" for t in times) + "\n")
     for name, r in runs.items():
         row = [at(r["p"], t) for t in times]
         f.write(name + "," + ",".join(f"{v:.4f}" for v in row) + "\n")
         print(f"{name:31s} " + "  ".join(f"{t:.2f}s {v:.2f}" for t, v in zip(times, row)))
-print(f"overhang: {out}/overhang.csv")
+print(f"overhang: {csv_path}")
 PY
