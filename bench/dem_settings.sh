@@ -38,8 +38,8 @@ all_variants="current,skin-x0.5,skin-x1.5,skin-x2,sort-off,sort-100,bin-quarter,
 scenes=$all_scenes; variants=$all_variants; repeat=3; out=/tmp/soilcfd-dem-settings
 while [ $# -gt 0 ]; do
   case "$1" in
-    --cases) opt_value "$@"; scenes=$2; shift ;;
-    --variants) opt_value "$@"; variants=$2; shift ;;
+    --cases) opt_value "a comma-separated list of cases" "$@"; scenes=$2; shift ;;
+    --variants) opt_value "a comma-separated list of variants" "$@"; variants=$2; shift ;;
     --repeat) opt_int repeat '>= 1' 'rounds of every variant' "$@"; shift ;;
     --out) opt_out out "$@"; shift ;;
     -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
