@@ -22,7 +22,9 @@ while [ $# -gt 0 ]; do
   shift
 done
 ensure_built
-out=$here/results/churn_traffic
-SOILCFD_SKIP_BUILD=1 "$root/cases/cloud/Allrun" --smoke --churn -np "$np" "${end[@]}" --out "$out" > "$out.log" 2>&1 \
-  || { tail "$out.log"; die "the churn run failed: $out.log"; }
+out=$here/results/churn_traffic/run      # bench/results/*/ holds the runs, not kept in git
+mkdir -p "$(dirname "$out")"
+log=$(dirname "$out")/allrun.log
+SOILCFD_SKIP_BUILD=1 "$root/cases/cloud/Allrun" --smoke --churn -np "$np" "${end[@]}" --out "$out" > "$log" 2>&1 \
+  || { tail "$log"; die "the churn run failed: $log"; }
 $PYTHON "$here/churn_traffic.py" "$out/run/CFD" "$here/results/churn_traffic.csv"
