@@ -38,8 +38,8 @@ while [ $# -gt 0 ]; do
   shift
 done
 scene=$here/dense_bed
-dt=$(calc '2e-5 / 3')        # DPMFoam's collision sub-step over its first 0.03 s (3 move-collide subCycles)
-write=$(calc 'min(0.01, end)' end="$end")   # both codes write (and the analysis samples) every 0.01 s
+source "$scene/soilfoam-runs.sh"
+dense_bed_steps "$end"
 ensure_built
 mkdir -p "$out"
 # The settings of a finished run; a run done with other settings is run again.
@@ -52,17 +52,9 @@ echo "$settings" > "$out/settings"
 run_soilfoam() {  # NAME EVERY [DT]
   local dir=$out/$1 n=$2 dt=${3:-$dt}
   [ -f "$dir/done" ] && { echo "dense_bed: $1 done before; kept"; return; }
-  fresh_run_dir "$scene/soilfoam" "$dir"
-  $PYTHON "$scene/make_scene.py" data "$dir/DEM/scene.data"
-  set_entry "$dir/CFD/system/controlDict" endTime "$end"
-  set_entry "$dir/CFD/system/controlDict" writeInterval "$write"
-  set_entry "$dir/CFD/system/controlDict" deltaT "$(calc 'n * dt' n="$n" dt="$dt")"
-  set_entry "$dir/CFD/constant/couplingProperties" demVariables \
-    "{ dt $dt; every $n; data \"$dir/DEM/scene.data\"; results \"$dir\"; dump_every $(calc 'round(w / dt)' w="$write" dt="$dt"); }"
+  prepare_soilfoam "$dir" "$end" "$n" "$dt" "$write"
   echo "dense_bed: $1: soilFoam, $end s, CFD step $n x $dt s"
-  local start; start=$(date +%s.%N)
-  run_solver "$dir" 1 > "$dir/run.out" 2>&1 || { tail -20 "$dir/run.out"; die "soilFoam run $1 failed; log: $dir/CFD/log.soilFoam"; }
-  echo "$(elapsed "$start")" > "$dir/done"
+  run_prepared "$dir"
 }
 
 run_dpmfoam() {  # NAME

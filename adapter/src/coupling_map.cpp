@@ -250,8 +250,6 @@ void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells,
   {
     Timers::Scope t(timers, Phase::Exchange);
     stepStart_ = traffic_;
-    stepStart_.messages = exchange_.messagesSent();
-    stepStart_.doubles = exchange_.doublesSent();
     computeReach(local);
     if (size_ > 1) updateNeighbourhood();
     sortToRanks(local);

@@ -14,31 +14,24 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
 source "$root/tools/case-functions.sh"
+source "$here/soilfoam-runs.sh"
 [ $# -eq 1 ] || die "usage: bench/dense_bed/overhang.sh OUT (the folder of bench/dense_bed.sh's runs)"
 out=$1
 [ -f "$out/soilfoam_1/done" ] && [ -f "$out/dpmfoam_1/done" ] || die "$out: no finished soilfoam_1 and dpmfoam_1 (run bench/dense_bed.sh first)"
 read -r end every < <(sed -e 's/end=//; s/every=//' "$out/settings")
-dt=$(calc '2e-5 / 3'); write=$(calc 'min(0.01, end)' end="$end")
+dense_bed_steps "$end"
 for vf in trilinear centre; do
 dir=$out/soilfoam_overhang_$vf
 if [ ! -f "$dir/done" ]; then
-  fresh_run_dir "$here/soilfoam" "$dir"
-  $PYTHON "$here/make_scene.py" data "$dir/DEM/scene.data"
+  prepare_soilfoam "$dir" "$end" "$every" "$dt" "$write"
   # the box a bead's radius wider, the front and back walls 1 mm further out
   sed -i -e 's/^-0.0075 0.0075 xlo xhi$/-0.009 0.009 xlo xhi/' "$dir/DEM/scene.data"
   grep -q '^-0.009 0.009 xlo xhi$' "$dir/DEM/scene.data" || die "make_scene.py's x bounds are not -0.0075 0.0075"
   sed -i -e 's/xplane -0.0075$/xplane -0.0085/; s/xplane 0.0075$/xplane 0.0085/' "$dir/DEM/in.bed"
   [ "$(grep -c 'xplane [-]*0.0085$' "$dir/DEM/in.bed")" = 2 ] || die "in.bed's x walls are not at -+0.0075"
-  set_entry "$dir/CFD/system/controlDict" endTime "$end"
-  set_entry "$dir/CFD/system/controlDict" writeInterval "$write"
-  set_entry "$dir/CFD/system/controlDict" deltaT "$(calc 'n * dt' n="$every" dt="$dt")"
   set_entry "$dir/CFD/constant/couplingProperties" voidFraction "$vf"
-  set_entry "$dir/CFD/constant/couplingProperties" demVariables \
-    "{ dt $dt; every $every; data \"$dir/DEM/scene.data\"; results \"$dir\"; dump_every $(calc 'round(w / dt)' w="$write" dt="$dt"); }"
   echo "overhang: soilFoam with the front and back walls 1 mm out, void fraction $vf, $end s"
-  start=$(date +%s.%N)
-  run_solver "$dir" 1 > "$dir/run.out" 2>&1 || { tail -20 "$dir/run.out"; die "soilFoam failed; log: $dir/CFD/log.soilFoam"; }
-  elapsed "$start" > "$dir/done"
+  run_prepared "$dir"
 fi
 done
 $PYTHON - "$here" "$out" "$here/../results/dense_bed_overhang.csv" <<'PY'

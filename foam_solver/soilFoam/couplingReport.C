@@ -84,11 +84,11 @@ void Foam::couplingReport::logTraffic(const soilcfd::StepTraffic& s)
                /("exchange_" + runTime.timeName(runTime.startTime().value()) + ".csv")
             )
         );
+        trafficLog_().precision(12);
         trafficLog_()
             << "t,neighbours,messages,doubles,doubles_bound,particles_sent,"
                "particles_received,particles_own" << nl;
     }
-    trafficLog_().precision(12);
     trafficLog_()
         << runTime.value() << ',' << s.neighbours << ',' << label(s.messages) << ','
         << label(s.doubles) << ',' << label(s.bound) << ',' << label(s.sent) << ','

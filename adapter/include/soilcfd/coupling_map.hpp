@@ -76,13 +76,13 @@ struct ExchangeTraffic {
 // near this rank's cut, not the number of ranks or of particles elsewhere.
 struct StepTraffic {
   int neighbours = 0;        // neighbour ranks
-  long long messages = 0;    // non-empty messages sent (at most one per neighbour and round)
+  long long messages = 0;    // non-empty messages sent (at most one per neighbour in each of
+                             // the step's 4 exchanges)
   long long doubles = 0;     // doubles sent
   long long bound = 0;       // the most doubles the protocol may send for these counts
   long long sent = 0;        // particle copies sent
   long long received = 0;    // particle copies received
   long long own = 0;         // this rank's particles
-  static constexpr int rounds = 4;  // exchanges per coupling step
 };
 
 class CouplingMap {
@@ -153,7 +153,8 @@ class CouplingMap {
   double deposited_ = 0.0;  // volume deposited in this rank's cells at the last step
   ExchangeTraffic traffic_;
   StepTraffic step_;
-  ExchangeTraffic stepStart_;  // the totals when the step began
+  ExchangeTraffic stepStart_;  // the totals when the step began (traffic_ is up to date
+                               // between steps: both phases end by copying the counts)
 };
 
 }  // namespace soilcfd
