@@ -104,6 +104,8 @@ CouplingDecision AdaptiveCoupling::decide(const CouplingStep& s) {
   const double interval = this->interval();
   r.fluidCourant = s.maxVelocityPerSize * interval;
   r.porosityChange = s.porosityChange;
+  r.porosityFlicker = s.porosityFlicker;
+  r.flickerAt = s.flickerAt;
   if (s.pressureMeasured) {
     pressurePeak_ = std::max(pressurePeak_, s.maxPressure);
     const double scale = std::max(std::max(s.maxPressure, 0.1 * pressurePeak_), s.gravity * c_.cellSize);

@@ -9,28 +9,31 @@ namespace {
 
 const char* kName[StabilityGuards::Count] = {"particle Courant", "fluid Courant", "pressure change",
                                               "porosity change", "interval/tau_eff", "dt_DEM/tau_eff",
-                                              "entry lag/tau_eff"};
+                                              "entry lag/tau_eff", "porosity flicker"};
 
 }  // namespace
 
 std::vector<std::string> StabilityGuards::check(const CouplingRates& r, int steps, double t) {
   std::vector<std::string> out;
-  test(ParticleCourant, r.particleCourant, limits_.particleCourant, steps, t, out);
-  test(FluidCourant, r.fluidCourant, limits_.fluidCourant, steps, t, out);
+  test(ParticleCourant, r.particleCourant, limits_.particleCourant, steps, t, r, out);
+  test(FluidCourant, r.fluidCourant, limits_.fluidCourant, steps, t, r, out);
   flipRun_ = r.pressureChange > limits_.pressureFlip ? flipRun_ + 1 : 0;
-  if (flipRun_ >= limits_.pressureFlipSteps) test(PressureFlip, r.pressureChange, limits_.pressureFlip, steps, t, out);
-  test(PorosityChange, r.porosityChange, limits_.porosityChange, steps, t, out);
+  if (flipRun_ >= limits_.pressureFlipSteps)
+    test(PressureFlip, r.pressureChange, limits_.pressureFlip, steps, t, r, out);
+  test(PorosityChange, r.porosityChange, limits_.porosityChange, steps, t, r, out);
   pendingLag_ = std::max(pendingLag_, r.entryLag);
   if (std::isfinite(r.tauEff) && r.tauEff > 0) {
-    test(TauRatio, r.interval / r.tauEff, limits_.tauRatio, steps, t, out);
-    if (!implicit_) test(ExplicitDrag, dtDem_ / r.tauEff, limits_.explicitDrag, steps, t, out);
-    test(EntryLag, pendingLag_ / r.tauEff, limits_.entryLag, steps, t, out);
+    test(TauRatio, r.interval / r.tauEff, limits_.tauRatio, steps, t, r, out);
+    if (!implicit_) test(ExplicitDrag, dtDem_ / r.tauEff, limits_.explicitDrag, steps, t, r, out);
+    test(EntryLag, pendingLag_ / r.tauEff, limits_.entryLag, steps, t, r, out);
     pendingLag_ = 0.0;
   }
+  test(PorosityFlicker, r.porosityFlicker, limits_.porosityFlicker, steps, t, r, out);
   return out;
 }
 
-void StabilityGuards::test(Kind k, double value, double limit, int steps, double t, std::vector<std::string>& out) {
+void StabilityGuards::test(Kind k, double value, double limit, int steps, double t, const CouplingRates& r,
+                           std::vector<std::string>& out) {
   if (!(value > limit)) return;  // NaN passes here; the solver's own checks catch it
   ++count_[k];
   if (value > worst_[k]) {
@@ -39,10 +42,11 @@ void StabilityGuards::test(Kind k, double value, double limit, int steps, double
   }
   if (reported_[k] > 0 && value < 2.0 * reported_[k]) return;
   reported_[k] = value;
-  out.push_back(message(k, value, limit, steps, t));
+  out.push_back(message(k, value, limit, steps, t, r));
 }
 
-std::string StabilityGuards::message(Kind k, double value, double limit, int steps, double t) const {
+std::string StabilityGuards::message(Kind k, double value, double limit, int steps, double t,
+                                     const CouplingRates& r) const {
   std::ostringstream m;
   m.precision(3);
   m << "coupling guard at t = " << t << " s: " << kName[k] << " " << value << " > " << limit << " ";
@@ -75,6 +79,15 @@ std::string StabilityGuards::message(Kind k, double value, double limit, int ste
       m << "(the coupling interval is that many particle response times, beyond the range the stress "
            "suite tested). ";
       break;
+    case PorosityFlicker:
+      m << "(the porosity of the cell at (" << r.flickerAt.x << ", " << r.flickerAt.y << ", " << r.flickerAt.z
+        << ") m went back and forth by that much between the same two values, coupling step after coupling "
+           "step: a grain on the cell's face and the pore pressure its jumps drive push each other back and "
+           "forth, a limit cycle that does not die out at rest, and the pressure and the fluid forces there "
+           "cycle with it; with voidFraction divided a layer of the grain's sub-volumes crosses the face at "
+           "once). Remedy, with voidFraction divided or centre: voidFraction trilinear in "
+           "constant/couplingProperties, whose porosity follows the grain's position continuously";
+      return m.str();
     case ExplicitDrag:
       m << "(explicit drag is unstable above 2). Remedy: fix couple/soil implicit yes, or a DEM timestep "
            "of at most " << dtDem_ * limit / value << " s";

@@ -310,9 +310,26 @@ def main():
         tank = summary.get("base_load_less_hydrostatic_over_weights_less_hydrostatic")
         if tank is not None and abs(tank - 1) > 0.02:
             fails.append(f"total base load less hydrostatic / (weights less hydrostatic) = {tank:.4f}, not within 2 % "
-                         "(is the water still moving? see docs/validation/sandpile.md, The water at rest)")
+                         "(is the water still moving? see docs/validation/sandpile.md, The water at rest)"
+                         + flicker_note(os.path.join(vdir, "run", "CFD", "log.soilFoam")))
         if fails:
             sys.exit(f"FAIL {a.variant}: " + "; ".join(fails))
+
+
+def flicker_note(log):
+    """soilFoam's guard on a cell's porosity in a limit cycle (the tank check's known cause), if it spoke."""
+    pattern = re.compile(r"coupling guard at t = (\S+) s: porosity flicker (\S+) .*?the cell at \(([^)]*)\) m")
+    try:
+        with open(log, errors="replace") as f:
+            for line in f:
+                m = pattern.search(line)
+                if m:
+                    return (f"; soilFoam's coupling guard found the porosity of the cell at ({m.group(3)}) m "
+                            f"flipping by {m.group(2)} from t = {m.group(1)} s, a limit cycle that drives the "
+                            f"pore pressure (see {log})")
+    except OSError:
+        pass
+    return ""
 
 
 if __name__ == "__main__":

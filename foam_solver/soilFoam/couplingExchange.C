@@ -32,7 +32,8 @@ Foam::couplingExchange::couplingExchange
     inFluid_(0),
     clampedCells_(0),
     clampedReported_(0),
-    porosityChange_(0)
+    porosityChange_(0),
+    porosityFlicker_(0)
 {}
 
 
@@ -63,6 +64,7 @@ void Foam::couplingExchange::mapToCells
     scalarField& nI = n.primitiveFieldRef();
     clampedCells_ = 0;
     scalar change = 0;
+    flicker_.begin(nI.size());
     forAll(nI, c)
     {
         const scalar before = nI[c];
@@ -75,9 +77,11 @@ void Foam::couplingExchange::mapToCells
             ++clampedCells_;
         }
         change = max(change, mag(nI[c] - before));
+        flicker_.observe(c, before, nI[c]);
     }
     // What the adaptive interval and the guards see (the first mapping's is not used)
     porosityChange_ = returnReduce(change, maxOp<scalar>());
+    reduceFlicker();
     n.correctBoundaryConditions();
 
     if (F)
@@ -170,6 +174,28 @@ void Foam::couplingExchange::sampleFluid
 }
 
 
+// The worst flickering cell over all ranks, and its centre from the lowest rank that has it
+void Foam::couplingExchange::reduceFlicker()
+{
+    const label worst = flicker_.worstCell();
+    const scalar jump = worst >= 0 ? flicker_.worstJump() : 0;
+    porosityFlicker_ = returnReduce(jump, maxOp<scalar>());
+    flickerAt_ = soilcfd::Vec3{};
+    if (porosityFlicker_ == 0)
+    {
+        return;
+    }
+    const label owner = returnReduce
+    (
+        jump == porosityFlicker_ ? Pstream::myProcNo() : Pstream::nProcs(),
+        minOp<label>()
+    );
+    vector at = Pstream::myProcNo() == owner ? mesh_.C()[worst] : vector::zero;
+    reduce(at, sumOp<vector>());
+    flickerAt_ = soilcfd::Vec3{at.x(), at.y(), at.z()};
+}
+
+
 void Foam::couplingExchange::rememberPressure(const volScalarField& p)
 {
     pressureBefore_ = p.primitiveField();
@@ -185,6 +211,8 @@ void Foam::couplingExchange::measure
 {
     step.maxVelocityPerSize = gMax(mag(U.primitiveField())/cellSize_);
     step.porosityChange = porosityChange_;
+    step.porosityFlicker = porosityFlicker_;
+    step.flickerAt = flickerAt_;
     step.pressureMeasured = pressureBefore_.size() == p.primitiveField().size();
     if (step.pressureMeasured)
     {

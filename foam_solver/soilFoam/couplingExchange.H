@@ -26,6 +26,7 @@ SourceFiles
 #include "soilcfd/adaptive_coupling.hpp"
 #include "soilcfd/coupling_map.hpp"
 #include "soilcfd/dem_engine.hpp"
+#include "soilcfd/porosity_flicker.hpp"
 #include "soilcfd/timers.hpp"
 
 namespace Foam
@@ -68,8 +69,22 @@ class couplingExchange
         //- Largest |dn| of a cell in the last mapping, over all ranks
         scalar porosityChange_;
 
+        //- Cells whose porosity flips back and forth (a limit cycle)
+        soilcfd::PorosityFlicker flicker_;
+
+        //- The worst such cell's jump in the last mapping, over all ranks
+        //  (0: none), and its centre
+        scalar porosityFlicker_;
+        soilcfd::Vec3 flickerAt_;
+
         //- p of the step before
         scalarField pressureBefore_;
+
+
+    // Private Member Functions
+
+        //- porosityFlicker_ and flickerAt_ from every rank's flicker_
+        void reduceFlicker();
 
 
 public:

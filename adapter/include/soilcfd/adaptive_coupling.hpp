@@ -51,6 +51,10 @@ struct CouplingStep {
   double maxPressure = 0.0;        // max |p| over cells (kinematic)
   double maxPressureChange = 0.0;  // max |p - p_before| over cells
   double porosityChange = 0.0;     // max |dn| of a cell in the last mapping
+  // The jump of the worst cell whose porosity flips back and forth (porosity_flicker.hpp;
+  // 0: none), and that cell's centre [m]
+  double porosityFlicker = 0.0;
+  Vec3 flickerAt;
   double time = 0.0;               // now [s]
   double startTime = 0.0;          // of the run (write times count from it) [s]
   double endTime = 0.0;            // [s]

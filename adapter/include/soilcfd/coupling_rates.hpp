@@ -35,6 +35,8 @@ struct CouplingRates {
   double forceChange = 0.0;      // buoyant weights per coupling step
   double fluidCourant = 0.0;
   double porosityChange = 0.0;
+  double porosityFlicker = 0.0;  // a cell's porosity in a limit cycle: its jump (0: none) and centre [m]
+  Vec3 flickerAt;
   double pressureChange = 0.0;
   double pressureFloor = 0.0;    // the part of it a shorter interval would not remove (change_floor.hpp)
   double entryLag = 0.0;         // [s]

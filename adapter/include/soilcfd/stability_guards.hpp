@@ -21,12 +21,13 @@ struct GuardLimits {
   double porosityChange = 0.02;  // per coupling step
   double tauRatio = 100.0;       // coupling interval / tau_eff: beyond the tested range
   double explicitDrag = 1.0;     // dt_DEM / tau_eff with explicit drag (unstable at 2)
+  double porosityFlicker = 0.0;  // any cell whose porosity flips back and forth (porosity_flicker.hpp)
 };
 
 class StabilityGuards {
  public:
   enum Kind { ParticleCourant, FluidCourant, PressureFlip, PorosityChange, TauRatio, ExplicitDrag, EntryLag,
-              Count };
+              PorosityFlicker, Count };
 
   StabilityGuards(const GuardLimits& limits, double dtDem, bool implicitDrag, bool adaptive, int minSteps)
       : limits_(limits), dtDem_(dtDem), implicit_(implicitDrag), adaptive_(adaptive), minSteps_(minSteps) {}
@@ -37,8 +38,9 @@ class StabilityGuards {
   std::string summary() const;
 
  private:
-  void test(Kind k, double value, double limit, int steps, double t, std::vector<std::string>& out);
-  std::string message(Kind k, double value, double limit, int steps, double t) const;
+  void test(Kind k, double value, double limit, int steps, double t, const CouplingRates& r,
+            std::vector<std::string>& out);
+  std::string message(Kind k, double value, double limit, int steps, double t, const CouplingRates& r) const;
 
   GuardLimits limits_;
   double dtDem_;
