@@ -21,6 +21,12 @@ double DragLaw::betaAndSlope(const DragInput& in, double* s) const {
   return beta(in);
 }
 
+double DragLaw::slopeBound(const DragInput& in, double slopeHere, double upTo) const {
+  DragInput there = in;
+  there.slip = upTo;
+  return std::fmax(std::fabs(slopeHere), std::fabs(slope(there)));
+}
+
 double DragLaw::maxReynolds() const { return HUGE_VAL; }
 
 }  // namespace soilcfd

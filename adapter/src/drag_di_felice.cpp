@@ -44,7 +44,35 @@ class DiFelice final : public DragLaw {
     return betaOf(in, p);
   }
 
- private:
+  // The slope is T + D: T = a sqrt(u) / s, Dallavalle's, grows with the slip, as sqrt(u)
+  // at most; D = ln(n) dip h(g) / ln 10 with h(g) = g exp(-g^2/2), Di Felice's exponent's,
+  // has |h| <= exp(-1/2) and |dh/dg| <= 1, so it moves by at most |ln n| dip / ln 10 per
+  // decade of Re. Over the window T stays between its two ends and D within that of its
+  // value here; |ln n| <= (1 - n) / sqrt(n) and ln(f) <= (f - 1) / sqrt(f) (f >= 1) keep the
+  // bound free of logarithms and exponentials: three square roots instead of a second
+  // evaluation.
+  double slopeBound(const DragInput& in, double slopeHere, double upTo) const override {
+    if (!(in.slip > 0.0) || !(upTo >= in.slip)) return DragLaw::slopeBound(in, slopeHere, upTo);
+    const double f = upTo / in.slip;
+    const double root = c_.cdA * std::sqrt(in.slip);
+    const double stokes = c_.cdB * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
+    const double dallavalle = root / (root + stokes);
+    const double rootThere = root * std::sqrt(f);
+    const double dallavalleThere = rootThere / (rootThere + stokes);
+    const double perDecade = (1.0 - in.porosity) / std::sqrt(in.porosity) * c_.chiDip / std::log(10.0);
+    const double cap = perDecade * std::exp(-0.5);
+    const double moved = perDecade * (f - 1.0) / (std::sqrt(f) * std::log(10.0));
+    const double diFelice = slopeHere - dallavalle;
+    const double low = dallavalle + std::fmax(diFelice - moved, -cap);
+    const double high = dallavalleThere + std::fmin(diFelice + moved, cap);
+    const double bound = std::fmax(std::fabs(low), std::fabs(high));
+    // Where the bound is loose (the Stokes regime, where D and its change are in fact
+    // negligible), it would narrow the window and cost more evaluations than it saves: the
+    // slope at the far end is evaluated instead.
+    if (bound > 1.25 * std::fabs(slopeHere)) return DragLaw::slopeBound(in, slopeHere, upTo);
+    return bound;
+  }
+
   // What beta and its slope share: the square roots, the logarithm of Re and the
   // exponential of chi (so the fix, which needs both, pays one log10 and one exp).
   struct Shared {

@@ -20,7 +20,7 @@ void GrainDrag::begin(const double* s, double* r, const Grain& grain, int stepsS
   if (stepsSummed > 0)
     for (int k = 0; k < 3; ++k) r[DragRecord::LastFx + k] = r[DragRecord::Fx + k] / stepsSummed;
   r[DragRecord::Fx] = r[DragRecord::Fy] = r[DragRecord::Fz] = r[DragRecord::Beta] = 0.0;
-  setWindow(r, 0.0, -1.0);  // the porosity is new: evaluate the drag law again
+  setWindow(r, r[DragRecord::CacheSlip], -1.0);  // the porosity is new: evaluate the drag law again
   if (s[FluidRecord::Cell] == 0.0) {  // not in the fluid: no force, no cost in the DEM steps
     r[DragRecord::Gain] = 0.0;
     for (int k = 0; k < 3; ++k) r[DragRecord::ForceX + k] = r[DragRecord::Bx + k] = 0.0;
@@ -56,27 +56,50 @@ double GrainDrag::beta(const Grain& grain, double n, double slip) const {
 
 // The law (for Di Felice a log, two exps and a pow: most of the per-step cost) is kept with
 // its implicit lag factor and slip window until the slip leaves the window.
+//
+// A grain whose slip left its window through the same bound as the last time is
+// accelerating or slowing down: its next window is laid ahead of it, the slip now at the
+// end it came from, so that it lasts about twice as many steps before the law is evaluated
+// again. The beta kept is then that of the window's centre, beta (1 + s w / u) to first
+// order in the slope s, so that the force errs at either end of the window by what a
+// centred window allows, and follows the slip without the centred window's lag behind it.
+// A grain whose slip jitters (a packing's) leaves by either bound in turn and keeps centred
+// windows; an evaluation that no bound forced (the sub-cycle's first) is centred too, so
+// that a grain at a steady state gets its law's beta exactly.
 unsigned GrainDrag::evaluate(const double* s, double* r, const Grain& grain, double slip, double dt) const {
   const double n = s[FluidRecord::Porosity];
+  const bool leftWindow = r[DragRecord::CacheSlip2Low] != HUGE_VAL;
+  const double way = slip > r[DragRecord::CacheSlip] ? 1.0 : -1.0;
+  const double direction = leftWindow && way == r[DragRecord::CacheTrend] ? way : 0.0;
+  if (leftWindow) r[DragRecord::CacheTrend] = way;
   double slope = 0.0;
-  const double b = law_->betaAndSlope({grain.diameter, rho_, mu_, n, slip}, &slope) * dragFactor(options_.model, n);
-  const double k = 0.5 * b * r[DragRecord::Gain] * dt / grain.mass;
+  double b = law_->betaAndSlope({grain.diameter, rho_, mu_, n, slip}, &slope) * dragFactor(options_.model, n);
   unsigned flags = Evaluated;
   if (particleReynolds({grain.diameter, rho_, mu_, n, slip}) > law_->maxReynolds()) flags |= BeyondLaw;
+  const double width = window(grain, n, slip, b, slope);
+  double centre = slip;
+  // Laid ahead where the first order holds (the window's own bound: beta changes by at most
+  // a fifth across it) and the window stays on positive slips
+  const bool ahead = direction != 0.0 && slip > 0.0 && width > 0.0 && width != HUGE_VAL &&
+                     std::fabs(slope) * width <= 0.2 * slip && slip + direction * 2.0 * width > 0.0;
+  if (ahead) {
+    centre = slip + direction * width;
+    b *= 1.0 + slope * (centre - slip) / slip;
+  }
+  const double k = 0.5 * b * r[DragRecord::Gain] * dt / grain.mass;
   double lag = 0.0;
   if (options_.implicit) lag = k / (1.0 + k);
   else if (k > 1.0) flags |= ExplicitUnstable;  // dt beyond 2 m/beta: explicit drag grows
   r[DragRecord::CacheBeta] = b;
   r[DragRecord::CacheLag] = lag;
-  setWindow(r, slip, window(grain, n, slip, b, slope));
+  setWindow(r, centre, width);
   return flags;
 }
 
-// The window |slip - CacheSlip| <= CacheWindow as bounds on the squared slip (a negative
+// The window |slip - CacheSlip| <= width as bounds on the squared slip (a negative
 // window: none, evaluate at every step; an infinite one: never again in this sub-cycle).
 void GrainDrag::setWindow(double* r, double slip, double width) {
   r[DragRecord::CacheSlip] = slip;
-  r[DragRecord::CacheWindow] = width;
   if (!(width >= 0.0)) {
     r[DragRecord::CacheSlip2Low] = HUGE_VAL;
     r[DragRecord::CacheSlip2High] = -HUGE_VAL;
@@ -93,8 +116,8 @@ void GrainDrag::setWindow(double* r, double slip, double width) {
 // carries the grain (settling, seepage) beta errs by about slipTol, and where it is small
 // beside the weight (a packing's grains jittering about zero slip, Stokes regime: s -> 0)
 // the window is wide. Slips below that of Re = 1e-3 count as that one; s is taken as the
-// larger of its values at both ends of the window (it grows with the slip in the Stokes
-// regime), and a window never spans more than a 20 % change of beta. Negative: evaluate at
+// law's bound on it up to the window's far end (DragLaw::slopeBound: it grows with the slip
+// in the Stokes regime), and a window never spans more than a 20 % change of beta. Negative: evaluate at
 // every step; infinite: beta does not depend on the slip.
 double GrainDrag::window(const Grain& grain, double n, double slip, double b, double slopeHere) const {
   if (options_.slipTol <= 0.0) return -1.0;
@@ -110,10 +133,10 @@ double GrainDrag::window(const Grain& grain, double n, double slip, double b, do
     const double w = 0.5 * (-slip + std::sqrt(slip * slip + 4.0 * allowed / perSlip));
     return std::fmin(w, 0.2 * u / sensitivity);
   };
-  const double s0 = std::fabs(u == slip ? slopeHere : law_->slope({d, rho_, mu_, n, u}));
-  const double w0 = width(s0);
+  const double sHere = u == slip ? slopeHere : law_->slope({d, rho_, mu_, n, u});
+  const double w0 = width(std::fabs(sHere));
   if (w0 == HUGE_VAL) return w0;
-  return width(std::fmax(s0, std::fabs(law_->slope({d, rho_, mu_, n, u + w0}))));
+  return width(law_->slopeBound({d, rho_, mu_, n, u}, sHere, u + w0));
 }
 
 }  // namespace soilcfd

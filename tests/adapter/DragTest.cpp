@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 #include "soilcfd/buoyancy.hpp"
 #include "soilcfd/drag.hpp"
@@ -128,6 +129,50 @@ TEST(DiFelice, SlopeIsTheLogDerivativeOfBeta) {
   // The general one-sided difference every law inherits is within 1 % of the exact one.
   const DragInput mid{5e-4, 1000.0, 1e-3, 0.5, 0.05};
   EXPECT_NEAR(law->DragLaw::slope(mid), law->slope(mid), 0.01 * std::fabs(law->slope(mid)));
+}
+
+// The slip window is sized with a bound on the slope up to its far end (grain_drag.cpp).
+// Di Felice's closed form, where it is taken, must never be below the slope anywhere on the
+// way (sampled at 200 points, from the Stokes to the Newton regime and across the dip of
+// chi), nor, for windows of up to 20 % of the slip, above it by more than 0.05; where it
+// would be loose it hands over to the slopes at both ends (DragLaw's). It must be the one
+// taken for the narrow windows of a flowing grain (Re >= 1, the window within 5 % of the
+// slip), which is where the fix evaluates the law most often, but where the slope itself
+// passes through zero.
+TEST(DiFelice, SlopeBoundHoldsOverTheWindow) {
+  auto law = DragRegistry::instance().create("difelice", "test", fixCoupleSoilSettings().defaults());
+  const double d = 5e-4, mu = 1e-3, rho = 1000.0;
+  int narrow = 0, narrowClosed = 0, closedForm = 0;
+  for (double n : {0.35, 0.5, 0.7, 0.9, 1.0})
+    for (double Re = 1e-3; Re < 2e4; Re *= 1.7)
+      for (double f : {1.001, 1.05, 1.2, 2.0, 10.0}) {
+        const DragInput in{d, rho, mu, n, Re * mu / (n * rho * d)};
+        const double here = law->slope(in);
+        const double bound = law->slopeBound(in, here, f * in.slip);
+        const double ends = law->DragLaw::slopeBound(in, here, f * in.slip);
+        double most = 0.0;
+        for (int k = 0; k <= 200; ++k) {
+          DragInput at = in;
+          at.slip *= std::pow(f, k / 200.0);
+          most = std::fmax(most, std::fabs(law->slope(at)));
+        }
+        const std::string where =
+            "n " + std::to_string(n) + " Re " + std::to_string(Re) + " f " + std::to_string(f);
+        EXPECT_GE(bound, ends * (1.0 - 1e-12)) << where;
+        if (bound != ends) {
+          ++closedForm;
+          EXPECT_GE(bound, most * (1.0 - 1e-12)) << where;
+          if (f <= 1.2) EXPECT_LE(bound, most + 0.05) << where;
+        }
+        if (Re >= 1.0 && f <= 1.05 && n < 1.0) {
+          ++narrow;
+          if (bound != ends) ++narrowClosed;
+        }
+      }
+  EXPECT_GT(closedForm, 0);
+  // All but where the slope itself passes through zero (T and D cancel)
+  EXPECT_GE(narrowClosed, 0.95 * narrow)
+      << narrowClosed << " of " << narrow << " narrow windows took the closed form";
 }
 
 TEST(DragRegistry, UnknownNameListsAllowedOnes) {

@@ -41,6 +41,7 @@ struct OneGrain {
   double springStiffness = 0.0;  // a contact holding the grain at z = 0: f = -K z
   bool frozen = false;
   int steps = 0;
+  int evaluations = 0;  // of the last sub-cycle
 
   OneGrain(const GrainDrag& d, double n, double u) : drag(d) {
     fluid[FluidRecord::Porosity] = n;
@@ -55,13 +56,15 @@ struct OneGrain {
   double subcycle(int n, double dt) {
     drag.begin(fluid, record, grain(), steps);
     steps = 0;
+    evaluations = 0;
     for (int s = 0; s < n; ++s) {
       if (!frozen) {
         v[2] += 0.5 * dt * fz / mass;
         z += dt * v[2];
       }
       double force[3];
-      drag.step<true>(fluid, record, v, dt, force, [this] { return grain(); });
+      if (drag.step<true>(fluid, record, v, dt, force, [this] { return grain(); }) & GrainDrag::Evaluated)
+        ++evaluations;
       fz = otherForce() + force[2];
       if (!frozen) v[2] += 0.5 * dt * fz / mass;
       ++steps;
@@ -139,6 +142,32 @@ TEST(GrainDrag, FreeGrainSettlesAtTheTerminalVelocity) {
     EXPECT_NEAR(g.closureDrag() / buoyantWeight, 1.0, 2e-3) << "implicit " << implicit;
     EXPECT_LT(g.v[2], 0.0);
   }
+}
+
+// A grain falling from rest through still water, its slip growing at every step: its slip
+// windows are laid ahead of it (grain_drag.cpp). Its velocity stays within slip_tol (1e-3)
+// of the one with the law evaluated at every step (slip_tol 0), through the acceleration
+// to the terminal velocity, and the law is evaluated at a few of its steps only.
+TEST(GrainDrag, AcceleratingGrainFollowsTheLawEvaluatedAtEveryStep) {
+  auto windowed = makeDrag(true);
+  GrainDragOptions every;
+  every.slipTol = 0.0;
+  GrainDrag exact(DragRegistry::instance().create("difelice", "test", fixCoupleSoilSettings().defaults()),
+                  every);
+  exact.setFluid(kRhoFluid, kMu);
+  exact.setGravity(kGravity);
+  OneGrain a(*windowed, 0.9, 0.0), b(exact, 0.9, 0.0);
+  double worst = 0.0;
+  int evaluations = 0;
+  for (int c = 0; c < 30; ++c) {
+    a.subcycle(100, 1e-5);
+    b.subcycle(100, 1e-5);
+    evaluations += a.evaluations;
+    worst = std::fmax(worst, std::fabs(a.v[2] / b.v[2] - 1.0));
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_LT(b.v[2], -0.05);  // it got to its terminal velocity (about 0.1 m/s)
+  EXPECT_LT(evaluations, 0.2 * 3000);
 }
 
 // Stiff drag with a stiff contact (velocity Verlet alone is stable to omega dt = 2; DEM

@@ -32,14 +32,15 @@ struct FluidRecord {
 // its gain, u* - v = W - Gain v (Gain = 0: not in the fluid); the buoyancy force; beta and
 // the implicit lag factor of the drag law's last evaluation, and its slip window as squared
 // bounds (a step needs no square root unless the law is evaluated again). The rest is read
-// only when the law is evaluated or the fluid state is new: the slip and window of the last
-// evaluation (slip_tol) and the mean drag of the sub-cycle before (how fast the exchanged
+// only when the law is evaluated or the fluid state is new: the slip at the centre of the last
+// evaluation's window (slip_tol), the way the slip last left a window (+1 up, -1 down, 0 not
+// yet; grain_drag.cpp) and the mean drag of the sub-cycle before (how fast the exchanged
 // force changes: coupling_rates.hpp). Beta is the closure's coefficient (the law's times the
 // formulation's factor) whatever the integration. grain_drag.hpp.
 struct DragRecord {
   enum : int { ForceX, ForceY, ForceZ, Fx, Fy, Fz, Beta, Spare,
                Gain, Wx, Wy, Wz, Bx, By, Bz, CacheLag,
-               CacheBeta, CacheSlip2Low, CacheSlip2High, CacheSlip, CacheWindow, LastFx, LastFy, LastFz, size };
+               CacheBeta, CacheSlip2Low, CacheSlip2High, CacheSlip, CacheTrend, LastFx, LastFy, LastFz, size };
 };
 
 struct LocalParticles {

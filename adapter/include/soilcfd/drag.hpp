@@ -47,6 +47,11 @@ class DragLaw {
   // evaluates the law. A law whose two share their costly parts (logarithms,
   // exponentials) says so here; by default the two calls.
   virtual double betaAndSlope(const DragInput& in, double* slope) const;
+  // An upper bound of |slope| over the slips from in.slip up to `upTo`, given the slope at
+  // in.slip: what the fix's slip window is sized with (grain_drag.cpp). By default the larger
+  // of the two ends' (one more evaluation); a law that bounds it in closed form, cheaper,
+  // says so.
+  virtual double slopeBound(const DragInput& in, double slopeHere, double upTo) const;
   // The particle Reynolds number up to which the law holds (the fix warns beyond it).
   virtual double maxReynolds() const;
 };
