@@ -77,6 +77,7 @@ MSG=("--split 'y'" "expected one of x, z"); fault cloud_split_unknown cloud --sm
 MSG=("--method 'metis'" "expected one of simple, checkerboard"); fault cloud_method_unknown cloud --smoke --out "$o" --method metis
 MSG=("--continuity 'maybe'" "expected one of yes, no"); fault consolidation_continuity_unknown consolidation --smoke --out "$o" --continuity maybe
 MSG=("--variant 'moist'" "expected one of dry, dry-rolling, wet, wet-rolling, dry-air"); fault sandpile_variant_unknown sandpile --smoke --out "$o" --variant moist
+MSG=("--void-fraction 'centre; demScript x'" "expected a void-fraction model name"); fault sandpile_void_fraction_dictionary_injection sandpile --smoke --out "$o" --void-fraction "centre; demScript x"
 MSG=("--void-fraction 'centre; demScript x'" "expected a void-fraction model name (letters, digits and _")
 fault settling_void_fraction_dictionary_injection settling --smoke --out "$o" --void-fraction "centre; demScript x"
 MSG=("--adaptive '1000,10'" "1 <= MIN <= MAX"); fault settling_adaptive_min_above_max settling --smoke --out "$o" --adaptive 1000,10
