@@ -380,9 +380,14 @@ int FixCoupleSoil::unpack_exchange(int nlocal, double *buf)
 }
 
 // Restart chunk: the last step's fluid force (velocity Verlet's half-kick), the last
-// sub-cycle's mean drag (the adaptive interval's force change) and the last step's drag
-// (the implicit integration's lag), so a resumed run goes on as the uninterrupted one would.
-namespace { const int kRestartSize = 1 + 3 + 3 + 3; }
+// sub-cycle's mean drag (the adaptive interval's force change), the last step's drag (the
+// implicit integration's lag) and the way the slip last left its window (where the next
+// window is laid: grain_drag.cpp), so a resumed run goes on as the uninterrupted one would.
+// A chunk without the last (written before it was kept) resumes with the trend unknown.
+namespace {
+const int kRestartSize = 1 + 3 + 3 + 3 + 1;
+const int kRestartSizeWithoutTrend = kRestartSize - 1;
+}
 
 int FixCoupleSoil::pack_restart(int i, double *buf)
 {
@@ -392,6 +397,7 @@ int FixCoupleSoil::pack_restart(int i, double *buf)
   for (int k = 0; k < 3; k++)
     buf[4 + k] = nsteps > 0 ? record[i][DragRecord::Fx + k] / nsteps : record[i][DragRecord::LastFx + k];
   for (int k = 0; k < 3; k++) buf[7 + k] = record[i][DragRecord::ForceX + k] - record[i][DragRecord::Bx + k];
+  buf[10] = record[i][DragRecord::CacheTrend];
   return kRestartSize;
 }
 
@@ -400,12 +406,13 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
   double **extra = atom->extra;
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  if (static_cast<int>(extra[nlocal][m]) != kRestartSize) {
+  const int size = static_cast<int>(extra[nlocal][m]);
+  if (size != kRestartSize && size != kRestartSizeWithoutTrend) {
     char buf[256];
     snprintf(buf, sizeof buf,
-             "the restart file holds %d values per particle for this fix, this version writes and reads %d: "
+             "the restart file holds %d values per particle for this fix, this version writes %d and reads %d or %d: "
              "it was written by another version of couple/soil; resume with that version or start anew",
-             static_cast<int>(extra[nlocal][m]) - 1, kRestartSize - 1);
+             size - 1, kRestartSize - 1, kRestartSize - 1, kRestartSizeWithoutTrend - 1);
     // error->one: a rank without particles never gets here
     if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);
     error->one(HERE, (command_ + ": " + buf).c_str());
@@ -415,6 +422,7 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
   // The drag is ForceX - Bx (grain_drag.hpp) until the next sub-cycle sets the buoyancy
   for (int k = 0; k < 3; k++)
     record[nlocal][DragRecord::Bx + k] = extra[nlocal][m + 1 + k] - extra[nlocal][m + 7 + k];
+  record[nlocal][DragRecord::CacheTrend] = size == kRestartSize ? extra[nlocal][m + 10] : 0.0;
   have_last = true;
 }
 
