@@ -410,8 +410,8 @@ void FixCoupleSoil::unpack_restart(int nlocal, int nth)
   if (size != kRestartSize && size != kRestartSizeWithoutTrend) {
     char buf[256];
     snprintf(buf, sizeof buf,
-             "the restart file holds %d values per particle for this fix, this version writes %d and reads %d or %d: "
-             "it was written by another version of couple/soil; resume with that version or start anew",
+             "the restart file holds %d values per particle for this fix, this version writes %d and reads "
+             "%d or %d: it was written by another version of couple/soil; resume with that version or start anew",
              size - 1, kRestartSize - 1, kRestartSize - 1, kRestartSizeWithoutTrend - 1);
     // error->one: a rank without particles never gets here
     if (screen != stdout) fprintf(stderr, "ERROR: %s: %s\n", command_.c_str(), buf);

@@ -20,7 +20,7 @@ void GrainDrag::begin(const double* s, double* r, const Grain& grain, int stepsS
   if (stepsSummed > 0)
     for (int k = 0; k < 3; ++k) r[DragRecord::LastFx + k] = r[DragRecord::Fx + k] / stepsSummed;
   r[DragRecord::Fx] = r[DragRecord::Fy] = r[DragRecord::Fz] = r[DragRecord::Beta] = 0.0;
-  setWindow(r, r[DragRecord::CacheSlip], -1.0);  // the porosity is new: evaluate the drag law again
+  setWindow(r, 0.0, -1.0);  // the porosity is new: evaluate the drag law again
   if (s[FluidRecord::Cell] == 0.0) {  // not in the fluid: no force, no cost in the DEM steps
     r[DragRecord::Gain] = 0.0;
     for (int k = 0; k < 3; ++k) r[DragRecord::ForceX + k] = r[DragRecord::Bx + k] = 0.0;
@@ -117,8 +117,8 @@ void GrainDrag::setWindow(double* r, double slip, double width) {
 // beside the weight (a packing's grains jittering about zero slip, Stokes regime: s -> 0)
 // the window is wide. Slips below that of Re = 1e-3 count as that one; s is taken as the
 // law's bound on it up to the window's far end (DragLaw::slopeBound: it grows with the slip
-// in the Stokes regime), and a window never spans more than a 20 % change of beta. Negative: evaluate at
-// every step; infinite: beta does not depend on the slip.
+// in the Stokes regime), and a window never spans more than a 20 % change of beta.
+// Negative: evaluate at every step; infinite: beta does not depend on the slip.
 double GrainDrag::window(const Grain& grain, double n, double slip, double b, double slopeHere) const {
   if (options_.slipTol <= 0.0) return -1.0;
   const double d = grain.diameter;
