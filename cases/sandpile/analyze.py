@@ -82,7 +82,7 @@ def total_stress(vdir, p, geom, sampled, grains):
     cfd = os.path.join(vdir, "run", "CFD")
     n = len(sampled)
     times = [step * p["dt_dem"] for step, _ in sampled]
-    rho_f, g = p["rho_f"], 9.81
+    rho_f, g = p["rho_f"], p["g"]
     area = geom.floor_area()
     excess = sum(r[1] for r in sample_rows(function_object(cfd, "baseExcessPressure", "surfaceFieldValue.dat"), times)) / n
     probes = [r[1:] for r in sample_rows(function_object(cfd, "basePressure", "p"), times)]
@@ -111,7 +111,7 @@ def main():
     a = ap.parse_args()
     vdir = os.path.join(a.results, a.variant)
     p = json.load(open(os.path.join(vdir, "parameters.json")))
-    g, geom = 9.81, geometry.of(p)
+    g, geom = p["g"], geometry.of(p)
 
     grain_files = sorted(glob.glob(os.path.join(vdir, "grains.*.dump")), key=step_of)
     contact_files = sorted(glob.glob(os.path.join(vdir, "contacts.*.local")), key=step_of)

@@ -150,7 +150,7 @@ def main():
             carried = float(np.trapz(grids["zz"][k], xs) * p["t_slot"])
             # the load a smoothed field carries through z: each grain's weight (less the
             # fluid's force) counted by the Gaussian's share of its path to the base above z
-            above = sum((q["mass"] * 9.81 - fluid.get(int(q["id"]), 0.0)) *
+            above = sum((q["mass"] * p["g"] - fluid.get(int(q["id"]), 0.0)) *
                         (normal_cdf((q["z"] - zs[k]) / w) - normal_cdf((z_base - zs[k]) / w)) for q in pile)
             balance.append({"height_fraction": frac, "z": float(zs[k]), "carried": carried, "weight_above": above,
                             "ratio": carried / above if above > 0 else None})

@@ -69,6 +69,7 @@ MSG=("-np 'two'" "expected a whole number >= 1"); fault consolidation3d_np_word 
 MSG=("--seed '10008'" "expected a prime > 10000"); fault sandpile_seed_not_prime sandpile --smoke --out "$o" --seed 10008
 MSG=("--seeds '10007,\$(touch $out/pwned)'" "expected primes > 10000, comma-separated")
 fault sandpile_seeds_with_code sandpile --smoke --out "$o" --seeds "10007,\$(touch $out/pwned)"
+MSG=("--gravity '9.81; rm x'" "expected a number > 0 <= 100 (gravity in m/s^2)"); fault sandpile_gravity_with_code sandpile --smoke --out "$o" --gravity "9.81; rm x"
 
 # --- choices, names, adaptive specs ----------------------------------------------------------
 MSG=("--model 'C'" "expected one of A, B"); fault settling_model_unknown settling --smoke --out "$o" --model C
