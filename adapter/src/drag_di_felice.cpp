@@ -37,10 +37,10 @@ class DiFelice final : public DragLaw {
   explicit DiFelice(const Settings& s) : c_(diFeliceCoefficients(s)) {}
 
   double beta(const DragInput& in) const override { return betaOf(in, shared(in)); }
-  double slope(const DragInput& in) const override { return slopeOf(in, shared(in)); }
+  double slope(const DragInput& in) const override { return slopeOf(shared(in)); }
   double betaAndSlope(const DragInput& in, double* slope) const override {
     const Shared p = shared(in);
-    *slope = slopeOf(in, p);
+    *slope = slopeOf(p);
     return betaOf(in, p);
   }
 
@@ -73,10 +73,12 @@ class DiFelice final : public DragLaw {
     return bound;
   }
 
-  // What beta and its slope share: the square roots, the logarithm of Re and the
-  // exponential of chi (so the fix, which needs both, pays one log10 and one exp).
+  // What beta and its slope share: the square roots, the logarithms of Re and of n and the
+  // exponential of chi, so that the fix, which needs both, pays two logs and two exps (n's
+  // power as exp((1 - chi) ln n), which costs half of pow; log10 as log, a third cheaper).
   struct Shared {
     double root, s;       // a sqrt|u_r| and a sqrt|u_r| + b sqrt(mu/(n rho d))
+    double logN;          // ln n
     bool flowing;         // Re_p > 0
     double g, gauss;      // c - log10 Re_p and exp(-g^2/2)
   };
@@ -86,9 +88,10 @@ class DiFelice final : public DragLaw {
     Shared p{};
     p.root = c_.cdA * std::sqrt(in.slip);
     p.s = p.root + c_.cdB * std::sqrt(in.mu / (in.porosity * in.rhoFluid * in.diameter));
+    p.logN = std::log(in.porosity);
     p.flowing = Re > 0.0;
     if (p.flowing) {
-      p.g = c_.dipLog10Re - std::log10(Re);
+      p.g = c_.dipLog10Re - std::log(Re) * kInvLn10;
       p.gauss = std::exp(-0.5 * p.g * p.g);
     }
     return p;
@@ -98,17 +101,18 @@ class DiFelice final : public DragLaw {
   // finite (Stokes-like) as the slip goes to zero instead of dividing 0 by 0.
   double betaOf(const DragInput& in, const Shared& p) const {
     const double chi = p.flowing ? c_.chiLow - c_.chiDip * p.gauss : c_.chiLow;
-    return 0.125 * kPi * in.rhoFluid * in.diameter * in.diameter * p.s * p.s * std::pow(in.porosity, 1.0 - chi);
+    return 0.125 * kPi * in.rhoFluid * in.diameter * in.diameter * p.s * p.s * std::exp((1.0 - chi) * p.logN);
   }
 
   // d ln beta / d ln u = 2 d ln s / d ln u - ln(n) d chi / d ln Re, with
   // d ln s / d ln u = (a/2) sqrt(u) / s and d chi / d log10 Re = -dip g exp(-g^2/2).
-  double slopeOf(const DragInput& in, const Shared& p) const {
+  double slopeOf(const Shared& p) const {
     if (!p.flowing) return 0.0;
     const double dChiDlog10Re = -c_.chiDip * p.g * p.gauss;
-    return p.root / p.s - std::log(in.porosity) * dChiDlog10Re / std::log(10.0);
+    return p.root / p.s - p.logN * dChiDlog10Re * kInvLn10;
   }
 
+  static constexpr double kInvLn10 = 0.43429448190325182765;  // 1 / ln 10
   DiFeliceCoefficients c_;
 };
 
