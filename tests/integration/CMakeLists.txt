@@ -47,12 +47,9 @@ add_test(NAME sandpile_smoke
          COMMAND ${CMAKE_SOURCE_DIR}/cases/sandpile/Allrun --smoke --check --out ${OUT}/sandpile)
 set_tests_properties(sandpile_smoke PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
                      LABELS integration TIMEOUT 900)
-# The same balances at another gravity (--gravity 6.108, the buoyant weight's): a wet pile,
-# so that LIGGGHTS' weight, the fluid's hydrostatic pressure and the analysis all take it
-# (any one left at 9.81 is off by 9.81 / 6.108 - 1 = 61 %).
-add_test(NAME sandpile_gravity
-         COMMAND ${CMAKE_SOURCE_DIR}/cases/sandpile/Allrun --smoke --variant wet --gravity 6.108 --check
-                 --out ${OUT}/sandpile-gravity)
+# The same balances at another gravity (--gravity 6.108, the buoyant weight's), and the
+# fabric history of that pile against its summary (sandpile_gravity.sh).
+add_test(NAME sandpile_gravity COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sandpile_gravity.sh ${OUT}/sandpile-gravity)
 set_tests_properties(sandpile_gravity PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1"
                      LABELS integration TIMEOUT 600)
 
