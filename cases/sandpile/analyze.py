@@ -262,6 +262,8 @@ def main():
     else:
         summary.update({"base_load_total": total, "pile_and_water_weight": gravity,
                         "base_load_total_over_weights": total / gravity})
+    fails = check_failures(summary, vdir)
+    summary["check_failures"] = fails
     json.dump(summary, open(os.path.join(vdir, "summary.json"), "w"), indent=2)
     print(f"sandpile {a.variant}: {len(pile)} grains ({lost} lost, {in_hopper} left in the hopper), "
           f"height {1e3*height:.1f} mm, angle of repose {repose:.1f} deg, dip ratio {dip:.3f} "
@@ -297,23 +299,34 @@ def main():
         plotting.save_figure(fig, os.path.join(vdir, "force_chains.png"), doc, results=a.results,
                              smoke=bool(p.get("smoke")), dpi=130)
 
-    if a.check:
-        fails = []
-        if lost:
-            fails.append(f"{lost} grains lost")
-        if abs(total / supported - 1) > 0.02:
-            fails.append(f"base force / (weight - fluid force) = {total/supported:.4f}, not within 2 %")
-        if in_hopper:
-            fails.append(f"{in_hopper} grains still in the hopper")
-        # the tank at rest: contacts + the water's pressure on the floor carry the pile and
-        # the water (without the hydrostatic part, which would hide the rest's error)
-        tank = summary.get("base_load_less_hydrostatic_over_weights_less_hydrostatic")
-        if tank is not None and abs(tank - 1) > 0.02:
-            fails.append(f"total base load less hydrostatic / (weights less hydrostatic) = {tank:.4f}, not within 2 % "
-                         "(is the water still moving? see docs/validation/sandpile.md, The water at rest)"
-                         + flicker_note(os.path.join(vdir, "run", "CFD", "log.soilFoam")))
-        if fails:
+    if fails:
+        if a.check:
             sys.exit(f"FAIL {a.variant}: " + "; ".join(fails))
+        print(f"WARNING: sandpile {a.variant}: this pile fails the checks that Allrun --check asserts: "
+              + "; ".join(fails) + ". Its figures are not those of a pile at rest in balance "
+              "(summary.json: check_failures; the ensemble leaves it out)", file=sys.stderr)
+
+
+def check_failures(s, vdir):
+    """What keeps the pile from being one at rest in balance, as the list --check fails on
+    (empty when it passes): grains lost or left in the hopper, the base force against the
+    weight less the fluid force, and, wet, the tank's total load (all within 2 %)."""
+    fails = []
+    if s["grains_lost"]:
+        fails.append(f"{s['grains_lost']} grains lost")
+    balance = s["base_force_over_weight_less_fluid_force"]
+    if abs(balance - 1) > 0.02:
+        fails.append(f"base force / (weight - fluid force) = {balance:.4f}, not within 2 %")
+    if s["grains_left_in_hopper"]:
+        fails.append(f"{s['grains_left_in_hopper']} grains still in the hopper")
+    # the tank at rest: contacts + the water's pressure on the floor carry the pile and
+    # the water (without the hydrostatic part, which would hide the rest's error)
+    tank = s.get("base_load_less_hydrostatic_over_weights_less_hydrostatic")
+    if tank is not None and abs(tank - 1) > 0.02:
+        fails.append(f"total base load less hydrostatic / (weights less hydrostatic) = {tank:.4f}, not within 2 % "
+                     "(is the water still moving? see docs/validation/sandpile.md, The water at rest)"
+                     + flicker_note(os.path.join(vdir, "run", "CFD", "log.soilFoam")))
+    return fails
 
 
 def flicker_note(log):

@@ -4,7 +4,8 @@ the differences the seed paper's claims are about.
 
     ensemble_stats.py OUT_DIR SUMMARY.json ...
 
-Each SUMMARY is one pile's summary.json (analyze.py). Writes OUT_DIR/ensemble.csv (one row
+Each SUMMARY is one pile's summary.json (analyze.py); a pile whose summary lists
+check_failures (not at rest or not in balance) is left out and named. Writes OUT_DIR/ensemble.csv (one row
 per pile), OUT_DIR/ensemble.json (per contact law and variant: n, mean, standard deviation
 and standard error of each measure; per comparison: the difference of the dip ratios, its
 standard error sqrt(se_a^2 + se_b^2), whether it is resolved (|difference| >= 2 standard
@@ -51,12 +52,24 @@ MIN_PILES = 4
 def main():
     out, paths = sys.argv[1], sys.argv[2:]
     piles = [json.load(open(p)) for p in paths]
+    # A pile that fails the checks (not at rest, not in balance: analyze.py's
+    # check_failures) is no sample of a settled pile: left out, and said so
+    failing = [(p, e) for p, e in zip(paths, piles) if e.get("check_failures")]
+    for p, e in failing:
+        print(f"sandpile ensemble: left out {e['contact']} {e['variant']} seed {e['seed']} ({os.path.dirname(p)}): "
+              + "; ".join(e["check_failures"]))
+    kept = [(p, e) for p, e in zip(paths, piles) if not e.get("check_failures")]
+    if not kept:
+        sys.exit("ERROR: ensemble_stats.py: every pile fails its checks (above); no table")
+    paths, piles = [p for p, _ in kept], [e for _, e in kept]
     with open(os.path.join(out, "ensemble.csv"), "w", newline="") as f:
         w = csv.writer(f)
         w.writerow(["contact", "variant", "seed"] + FIELDS)
         for e in piles:
             w.writerow([e["contact"], e["variant"], e["seed"]] + [e.get(k) for k in FIELDS])
-    result = {"piles": len(piles), "resolve_dip_difference": RESOLVE, "groups": {}, "comparisons": []}
+    result = {"piles": len(piles), "resolve_dip_difference": RESOLVE, "groups": {}, "comparisons": [],
+              "left_out": [{"contact": e["contact"], "variant": e["variant"], "seed": e["seed"],
+                            "check_failures": e["check_failures"]} for _, e in failing]}
     lines = ["| contact | variant | piles | dip ratio (centre / maximum) mean ± s.e. (s.d.) | ring dip ratio (centre / R/8-R/3) mean ± s.e. (s.d.) | height [mm] | repose [deg] | contact-force CoV | total base load / weights |",
              "|---|---|---|---|---|---|---|---|---|"]
     contacts = sorted({e["contact"] for e in piles})
@@ -107,6 +120,9 @@ def main():
                 m = g.get(k)
                 cells.append(f"{m['mean']:.3f} ± {m['se']:.3f}" if m else "—")
             lines.append(f"| {c} | {v} | " + " | ".join(cells) + " |")
+    if failing:
+        lines += ["", "Left out, failing the pile checks: " + "; ".join(
+            f"{e['contact']} {e['variant']} seed {e['seed']} ({'; '.join(e['check_failures'])})" for _, e in failing)]
     json.dump(result, open(os.path.join(out, "ensemble.json"), "w"), indent=1)
     open(os.path.join(out, "ensemble.md"), "w").write("\n".join(lines) + "\n")
     for line in lines:

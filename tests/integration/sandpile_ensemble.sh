@@ -7,6 +7,7 @@
 # the height (2 %); the table has both variants with their standard errors. Then the
 # resume: the same command again runs nothing; with one pile's summary removed (a pile
 # stopped mid-run) it runs that pile only. Bad options are refused before anything is made.
+# A pile not at rest (run without --check) is left out of the table, named.
 set -euo pipefail
 out=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -63,3 +64,13 @@ again=$("$ens" "${args[@]}")
 [[ "$again" == *"3 done, 1 to run"* && "$again" == *"wet seed 67867979: ok"* ]] \
   || { echo "FAIL after a pile lost its summary: '$again' (expected 3 done, 1 to run, and that pile run)"; exit 1; }
 echo "ok   a stopped pile is run again, the others kept: ${again%%$'\n'*}"
+# A pile that is not at rest is no sample: at gravity 0.5 the smoke pile is still forming
+# after its second of flow (its base force read 1.69 times its weight). Run without --check, the pile's Allrun passes, analyze.py warns and
+# lists the failure in its summary, and the table leaves the pile out, naming it.
+low=$("$ens" --smoke --variants dry --seeds 1 --gravity 0.5 --jobs 1 --out "$out/low" 2>&1) && rc=0 || rc=$?
+[ "$rc" != 0 ] && [[ "$low" == *"left out hooke dry seed 67867967"*"not within 2 %"* ]] \
+  && [[ "$low" == *"every pile fails its checks"* ]] \
+  || { echo "FAIL a pile not at rest: exit $rc, '$low' (expected it left out, named, and no table)"; exit 1; }
+grep -q "WARNING: sandpile dry: this pile fails the checks" "$out/low/hooke/dry_67867967/log.allrun" \
+  || { echo "FAIL a pile not at rest: analyze.py's warning is not in $out/low/hooke/dry_67867967/log.allrun"; exit 1; }
+echo "ok   a pile not at rest is left out of the table and named: $(grep -o 'left out.*' <<< "$low" | head -1)"
