@@ -70,6 +70,7 @@ MSG=("--seed '10008'" "expected a prime > 10000"); fault sandpile_seed_not_prime
 MSG=("--seeds '10007,\$(touch $out/pwned)'" "expected primes > 10000, comma-separated")
 fault sandpile_seeds_with_code sandpile --smoke --out "$o" --seeds "10007,\$(touch $out/pwned)"
 MSG=("--gravity '9.81; rm x'" "expected a number > 0 <= 100 (gravity in m/s^2)"); fault sandpile_gravity_with_code sandpile --smoke --out "$o" --gravity "9.81; rm x"
+MSG=("--youngs '2e7'" "expected a number >= 1e4 <= 1e7 (Young's modulus in Pa)"); fault sandpile_youngs_too_stiff sandpile --smoke --out "$o" --youngs 2e7
 
 # --- choices, names, adaptive specs ----------------------------------------------------------
 MSG=("--model 'C'" "expected one of A, B"); fault settling_model_unknown settling --smoke --out "$o" --model C
