@@ -21,6 +21,9 @@ set_tests_properties(docs_links PROPERTIES LABELS unit TIMEOUT 60)
 # build/adapter/steady_bed (the closure's own fluidised bed) against the closed form of `stokes`
 add_test(NAME steady_bed COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/steady_bed_check.py $<TARGET_FILE:steady_bed>)
 set_tests_properties(steady_bed PROPERTIES LABELS unit TIMEOUT 60)
+# The sandpile's shape measures (repose angles, the height's ring ratio) on exact surfaces
+add_test(NAME pile_shape COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/tools/pile_shape_check.py)
+set_tests_properties(pile_shape PROPERTIES LABELS unit TIMEOUT 60)
 
 if(SOILCFD_WITH_HOSTS)
   add_subdirectory(integration)

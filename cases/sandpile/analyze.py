@@ -11,7 +11,10 @@ settled window). Dip ratio = sigma at the centre (two innermost strips) / maximu
 profile smoothed over three strips; biased low by the noise (the maximum of a noisy profile
 lies above its mean). Ring dip ratio = sigma at the centre / its mean over R/8 <= r <= R/3
 (R the pile's half-width): two averages, so a flat profile reads 1. Pile height = top grain above the base; angle of
-repose = slope of the free surface between 20 % and 80 % of the pile's half-width.
+repose = slope of the free surface between 20 % and 80 % of the pile's half-width (low for a
+pile with a flat or cratered top); flank repose = its slope outside the highest column, where
+it falls from 80 % to 20 % of the height; height ring ratio = the local height's ring ratio
+(centre / R/8-R/3), what the base stress would read with no arching.
 Total base stress (wet): the effective stress above plus the pore water's pressure on the
 base, its hydrostatic part rho_f g depth stated apart and its excess from the CFD (probed in
 each base cell, folded like the strips; integrated over the base for the force).
@@ -173,14 +176,7 @@ def main():
             for k in range(nbins)]
     height = max(cols)
     extent = max((r[k] for k in range(nbins) if cols[k] > p["d2"]), default=0.0)
-    fit = [(r[k], cols[k]) for k in range(nbins) if 0.2 * extent <= r[k] <= 0.8 * extent]
-    if len(fit) >= 2:
-        mx = sum(x for x, _ in fit) / len(fit)
-        my = sum(y for _, y in fit) / len(fit)
-        slope = sum((x - mx) * (y - my) for x, y in fit) / sum((x - mx) ** 2 for x, _ in fit)
-        repose = math.degrees(math.atan(-slope))
-    else:
-        repose = float("nan")
+    repose, flank_repose = repose_angles(r, cols, extent)
     # Centre: the two innermost strips (r < 4 d1), their force over their area; maximum: of the profile
     # smoothed over three strips (one strip holds a few base grains only, so it is noisy),
     # outside the two centre strips.
@@ -193,8 +189,10 @@ def main():
     # even for a pile without a dip. The ring ratio compares two averages instead: the
     # centre against the stress over R/8 <= r <= R/3 (R the pile's half-width), where a dip's
     # shoulder lies; a flat profile reads 1, a dip below 1.
-    s_ring = mean_over([k for k in range(nbins) if extent / 8 <= r[k] <= extent / 3])
+    ring = [k for k in range(nbins) if extent / 8 <= r[k] <= extent / 3]
+    s_ring = mean_over(ring)
     dip_ring = s_centre / s_ring if s_ring > 0 else float("nan")
+    height_ratio_ring = height_ring_ratio(r, cols, extent)
 
     # Homogeneity of the contact forces between grains (the force-chain view): coefficient
     # of variation of the contact force magnitudes, over the window
@@ -231,6 +229,8 @@ def main():
         "variant": a.variant, "grains": len(pile), "grains_lost": lost,
         "grains_left_in_hopper": in_hopper,
         "pile_height": height, "pile_half_width": extent, "angle_of_repose_deg": repose,
+        "angle_of_repose_flank_deg": flank_repose, "height_ratio_ring": height_ratio_ring,
+        "dip_ratio_ring_over_height": dip_ring / height_ratio_ring if height_ratio_ring > 0 else float("nan"),
         "sigma_centre": s_centre, "sigma_max_smoothed": smax, "r_of_sigma_max": r_peak, "dip_ratio": dip,
         "sigma_ring": s_ring, "dip_ratio_ring": dip_ring,
         "base_force_total": total, "base_force_in_profile": in_profile, "pile_centroid_off_axis": centroid_offset,
@@ -305,6 +305,39 @@ def main():
         print(f"WARNING: sandpile {a.variant}: this pile fails the checks that Allrun --check asserts: "
               + "; ".join(fails) + ". Its figures are not those of a pile at rest in balance "
               "(summary.json: check_failures; the ensemble leaves it out)", file=sys.stderr)
+
+
+def repose_angles(r, cols, extent):
+    """The free surface's angle (degrees) between 20 % and 80 % of the half-width `extent`,
+    and the flank's: outside the highest column, where the surface falls from 80 % to 20 %
+    of the height. A pile whose top is flat or cratered (wet piles: the hopper's stream digs
+    the centre) holds its top in the first window, which then reads low."""
+    height = max(cols)
+    top = cols.index(height)
+    window = [(r[k], cols[k]) for k in range(len(r)) if 0.2 * extent <= r[k] <= 0.8 * extent]
+    flank = [(r[k], cols[k]) for k in range(top, len(r)) if 0.2 * height <= cols[k] <= 0.8 * height]
+    return slope_angle(window), slope_angle(flank)
+
+
+def height_ring_ratio(r, cols, extent):
+    """The local height's centre (two innermost columns) over its mean on the rings of the
+    ring dip ratio, R/8 <= r <= R/3: what the base stress would read if each column carried
+    its own weight (no arching). A dip below it is the pile's; a dip that only follows it is
+    the pile's shape (a crater at the top)."""
+    ring = [cols[k] for k in range(len(r)) if extent / 8 <= r[k] <= extent / 3]
+    mean = sum(ring) / len(ring) if ring else 0.0
+    return (sum(cols[:2]) / 2) / mean if mean > 0 else float("nan")
+
+
+def slope_angle(points):
+    """Angle from the horizontal, in degrees, of the least-squares line through (r, height)
+    points falling outward (nan for fewer than two)."""
+    if len(points) < 2:
+        return float("nan")
+    mx = sum(x for x, _ in points) / len(points)
+    my = sum(y for _, y in points) / len(points)
+    slope = sum((x - mx) * (y - my) for x, y in points) / sum((x - mx) ** 2 for x, _ in points)
+    return math.degrees(math.atan(-slope))
 
 
 def check_failures(s, vdir):

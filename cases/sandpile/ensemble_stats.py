@@ -32,7 +32,8 @@ from seed_stats import VARIANTS, stats  # noqa: E402
 FIELDS = ["dip_ratio", "dip_ratio_ring", "pile_height", "angle_of_repose_deg", "contact_force_cov",
           "base_force_over_weight_less_fluid_force", "base_load_total_over_weights", "wall_seconds",
           "void_ratio_cov", "force_tail_beta", "fabric_anisotropy_xz_core", "fabric_anisotropy_xz_flank",
-          "fabric_anisotropy_core", "fabric_anisotropy_flank", "base_force_in_profile", "pile_centroid_off_axis"]
+          "fabric_anisotropy_core", "fabric_anisotropy_flank", "base_force_in_profile", "pile_centroid_off_axis",
+          "angle_of_repose_flank_deg", "height_ratio_ring", "dip_ratio_ring_over_height"]
 HOMOGENEITY = [("void_ratio_cov", "void ratio CoV"), ("contact_force_cov", "contact-force CoV"),
                ("force_tail_beta", "force tail beta"), ("fabric_anisotropy_xz_core", "fabric anisotropy (x-z), core"),
                ("fabric_anisotropy_xz_flank", "fabric anisotropy (x-z), flank")]
@@ -42,7 +43,10 @@ COMPARISONS = [("dry", "dry-rolling", "rolling resistance, dry"),
                ("dry", "wet", "water, without rolling resistance"),
                ("dry-rolling", "wet-rolling", "water, with rolling resistance")]
 # The two dip measures (analyze.py): the maximum's is biased low by the profile's noise
-DIPS = [("dip_ratio", "centre / maximum"), ("dip_ratio_ring", "centre / ring R/8-R/3")]
+# (and the ring ratio over the local height's: the dip that is not the pile's shape; piles
+# analysed before it was measured have none)
+DIPS = [("dip_ratio", "centre / maximum"), ("dip_ratio_ring", "centre / ring R/8-R/3"),
+        ("dip_ratio_ring_over_height", "ring / the height's ring")]
 RESOLVE = 0.05   # the difference in dip ratio each comparison should resolve at two standard errors
 # A standard deviation from fewer piles is itself too uncertain for a verdict (two piles that
 # happen to agree give a standard error near 0): no comparison is called resolved below this
@@ -119,6 +123,17 @@ def main():
             for k, _ in HOMOGENEITY:
                 m = g.get(k)
                 cells.append(f"{m['mean']:.3f} ± {m['se']:.3f}" if m else "—")
+            lines.append(f"| {c} | {v} | " + " | ".join(cells) + " |")
+    shape = [("pile_height", "height [mm]", 1e3, ".1f"), ("angle_of_repose_deg", "repose, 20-80 % of R [deg]", 1.0, ".1f"),
+             ("angle_of_repose_flank_deg", "repose, flank [deg]", 1.0, ".1f"),
+             ("height_ratio_ring", "height, centre / ring", 1.0, ".3f"),
+             ("dip_ratio_ring_over_height", "ring dip ratio / the height's", 1.0, ".3f")]
+    lines += ["", "| contact | variant | " + " | ".join(name for _, name, _, _ in shape) + " |",
+              "|---|---|" + "---|" * len(shape)]
+    for c in contacts:
+        for v, g in result["groups"][c].items():
+            cells = [f"{f * g[k]['mean']:{fmt}} ± {f * g[k]['se']:{fmt}} ({g[k]['n']})" if k in g else "—"
+                     for k, _, f, fmt in shape]
             lines.append(f"| {c} | {v} | " + " | ".join(cells) + " |")
     if failing:
         lines += ["", "Left out, failing the pile checks: " + "; ".join(
