@@ -348,14 +348,14 @@ def check_failures(s, vdir):
     if s["grains_lost"]:
         fails.append(f"{s['grains_lost']} grains lost")
     balance = s["base_force_over_weight_less_fluid_force"]
-    if abs(balance - 1) > 0.02:
+    if not abs(balance - 1) <= 0.02:   # (a nan fails too)
         fails.append(f"base force / (weight - fluid force) = {balance:.4f}, not within 2 %")
     if s["grains_left_in_hopper"]:
         fails.append(f"{s['grains_left_in_hopper']} grains still in the hopper")
     # the tank at rest: contacts + the water's pressure on the floor carry the pile and
     # the water (without the hydrostatic part, which would hide the rest's error)
     tank = s.get("base_load_less_hydrostatic_over_weights_less_hydrostatic")
-    if tank is not None and abs(tank - 1) > 0.02:
+    if tank is not None and not abs(tank - 1) <= 0.02:
         fails.append(f"total base load less hydrostatic / (weights less hydrostatic) = {tank:.4f}, not within 2 % "
                      "(is the water still moving? see docs/validation/sandpile.md, The water at rest)"
                      + flicker_note(os.path.join(vdir, "run", "CFD", "log.soilFoam")))
