@@ -11,8 +11,8 @@ grains.*.dump; an ensemble's DIR/<contact>/<variant>_<seed>/<variant>). Writes O
 row per pile and dump: group, seed, t, contacts in the core, x-z anisotropy, deviatoric
 anisotropy, angle of the major direction from the vertical, the grains' mean speed in the
 core) and OUT.png (the anisotropy against time, mean over each group's piles). A group is
-the variant with its gravity and void fraction, so that piles of different studies are told
-apart.
+the variant with its gravity, Young's modulus and void fraction, so that piles of different
+studies are told apart.
 """
 import csv
 import json
@@ -33,8 +33,9 @@ FIELDS = ["group", "seed", "t", "contacts", "anisotropy_xz", "anisotropy", "majo
 
 def group_of(s):
     g = "" if s["g"] == 9.81 else " g=%g" % s["g"]
+    stiffness = "" if s["E"] == 5e5 else " E=%g" % s["E"]
     vf = " " + s["void_fraction"] if s["wet"] else ""
-    return s["variant"] + g + vf
+    return s["variant"] + g + stiffness + vf
 
 
 def history(vdir):
