@@ -38,11 +38,15 @@ def group_of(s):
     return s["variant"] + g + stiffness + vf
 
 
+def dumps(vdir, prefix, suffix):
+    """The folder's dump files of one kind, by step."""
+    return {step_of(f): f for f in os.listdir(vdir) if f.startswith(prefix) and f.endswith(suffix)}
+
+
 def history(vdir):
     s = json.load(open(os.path.join(vdir, "summary.json")))
     geom = geometry.of(s)
-    files = {step_of(f): f for f in os.listdir(vdir) if f.startswith("contacts.") and f.endswith(".local")}
-    grain_files = {step_of(f): f for f in os.listdir(vdir) if f.startswith("grains.") and f.endswith(".dump")}
+    files, grain_files = dumps(vdir, "contacts.", ".local"), dumps(vdir, "grains.", ".dump")
     if not files or not grain_files:
         sys.exit(f"ERROR: fabric_history.py: {vdir}: no contacts.*.local or grains.*.dump (the dumps Allrun keeps)")
     last = read_grains(os.path.join(vdir, grain_files[max(grain_files)]))
@@ -92,7 +96,7 @@ def main():
         piles = len({r["seed"] for r in rows if r["group"] == group})
         ax.plot(ts, [sum(r["anisotropy_xz"] for r in by_t[t]) / len(by_t[t]) for t in ts],
                 label="%s (%d piles)" % (group, piles))
-        bx.plot(ts, [sum(r["contacts"] for r in by_t[t]) / len(by_t[t]) for t in ts], label=group)
+        bx.plot(ts, [sum(r["contacts"] for r in by_t[t]) / len(by_t[t]) for t in ts])
     ax.set_ylabel("x-z fabric anisotropy, core")
     ax.legend(fontsize=8)
     bx.set_ylabel("contacts in the core")
