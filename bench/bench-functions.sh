@@ -1,7 +1,7 @@
 # Helpers shared by the bench scripts (source it after tools/case-functions.sh).
 
 # dem_only COUPLED_RUN OUT END NP: the coupled cloud run's LIGGGHTS script without the fix
-# couple/soil, run standalone for the DEM steps of END simulated seconds on NP ranks, with
+# couple/soil (integrated with LIGGGHTS' nve/sphere), run standalone for the DEM steps of END simulated seconds on NP ranks, with
 # the variables exactly as soilFoam handed them (read from couplingProperties itself, not
 # through foamDictionary, which prints six digits: s 0.0005 instead of 0.00049999961 turns
 # the overlapping lattice into one exactly touching, without contact forces: a DEM-only run
@@ -23,7 +23,10 @@ import re, sys
 text = open(sys.argv[1]).read()
 body = re.search(r"demVariables\s*\{([^}]*)\}", text).group(1)
 for k, v in re.findall(r"(\w+)\s+([^;]+);", body):
-    print("-var", k, v.strip().strip('"').replace(sys.argv[2], sys.argv[3]), sep="\n")
+    v = v.strip().strip('"').replace(sys.argv[2], sys.argv[3])
+    if k == "integrator":  # LIGGGHTS alone integrates with its own, without the drag
+        v = "nve/sphere"
+    print("-var", k, v, sep="\n")
 PY
 )
   mkdir -p "$dest"
@@ -36,16 +39,14 @@ PY
 
 # end_and_repeat_options HELP_LINES ARGS...: the cloud benches' options, --end T (simulated
 # time per run, default 0.02 s = 40 couplings) and --repeat R (runs of each kind, default
-# 3; the fastest counts), into $end and $repeat; -h prints the calling script's lines
-# HELP_LINES (sed range, e.g. 2,14).
+# 3; the fastest counts), into $end and $repeat; -h prints the calling script's usage.
 end_and_repeat_options() {
-  local help=$1; shift
   end=0.02; repeat=3
   while [ $# -gt 0 ]; do
     case "$1" in
       --end) opt_number end '> 0' 'simulated time per run in s' "$@"; shift ;;
       --repeat) opt_int repeat '>= 1' 'runs of each kind' "$@"; shift ;;
-      -h|--help) sed -n "${help}p" "$0"; exit 0 ;;
+      -h|--help) print_usage "$0"; exit 0 ;;
       *) unknown_option "$1" "--end T, --repeat R" ;;
     esac
     shift

@@ -16,7 +16,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     -np) opt_int np '>= 2' 'MPI ranks' "$@"; shift ;;
     --end) opt_number t '> 0' 'end time in s' "$@"; end=(--end "$t"); shift ;;
-    -h|--help) sed -n '2,9p' "$0"; exit 0 ;;
+    -h|--help) print_usage "$0"; exit 0 ;;
     *) unknown_option "$1" "-np N, --end T" ;;
   esac
   shift

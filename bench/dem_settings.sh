@@ -42,7 +42,7 @@ while [ $# -gt 0 ]; do
     --variants) opt_value "a comma-separated list of variants" "$@"; variants=$2; shift ;;
     --repeat) opt_int repeat '>= 1' 'rounds of every variant' "$@"; shift ;;
     --out) opt_out out "$@"; shift ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) print_usage "$0"; exit 0 ;;
     *) unknown_option "$1" "--cases LIST, --variants LIST, --repeat R, --out DIR" ;;
   esac
   shift

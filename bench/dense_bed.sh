@@ -32,7 +32,7 @@ while [ $# -gt 0 ]; do
     --pairs) opt_int pairs '>= 1 <= 10' 'soilFoam / DPMFoam pairs' "$@"; shift ;;
     --every) opt_int every '>= 1 <= 1000' 'DEM steps per soilFoam CFD step' "$@"; shift ;;
     --out) opt_out out "$@"; shift ;;
-    -h|--help) sed -n '2,22p' "$0"; exit 0 ;;
+    -h|--help) print_usage "$0"; exit 0 ;;
     *) unknown_option "$1" "--end T, --pairs K, --every N, --out DIR" ;;
   esac
   shift

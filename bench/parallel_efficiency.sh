@@ -17,7 +17,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
 source "$root/tools/case-functions.sh"
 source "$here/bench-functions.sh"
-end_and_repeat_options 2,14 "$@"
+end_and_repeat_options "$@"
 ensure_built
 out=$here/results/parallel_efficiency
 rm -rf "$out"; mkdir -p "$out"

@@ -32,7 +32,7 @@ using soilcfd::FluidRecord;
 
 FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
-  every_(100), warned_explicit(false), warned_law(false),
+  every_(100), warned_explicit(false), warned_law(false), gravity_fix(NULL), folded_groupbits(0),
   fluid(NULL), record(NULL), record_rows(0), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false)
 {
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
@@ -148,6 +148,29 @@ void FixCoupleSoil::init()
   if (drag_->options().buoyancy && gravityIds.empty())
     fail("buoyancy needs the gravity vector: add 'fix ID all gravity MAG vector X Y Z' "
          "before this fix, or set 'buoyancy no'");
+  find_folding_integrators();
+}
+
+// The grains an nve/sphere/soil integrates get their drag in its pass, after every
+// post-force fix: a fix that zeroes their force would no longer hold them.
+void FixCoupleSoil::find_folding_integrators()
+{
+  folded_groupbits = 0;
+  std::string folding;
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, "nve/sphere/soil") == 0) {
+      folded_groupbits |= modify->fix[i]->groupbit;
+      if (folding.empty()) folding = std::string("'fix ") + modify->fix[i]->id + " nve/sphere/soil'";
+    }
+  if (!folded_groupbits) return;
+  for (int i = 0; i < modify->nfix; i++) {
+    Fix *other = modify->fix[i];
+    if ((strcmp(other->style, "freeze") == 0 || strcmp(other->style, "setforce") == 0) &&
+        share_atoms(other->groupbit, folded_groupbits))
+      fail(std::string("'fix ") + other->id + " " + other->style + "' zeroes the force of grains that " + folding +
+           " integrates, which adds their drag after every such fix, so they would move: integrate the "
+           "grains it holds with nve/sphere");
+  }
 }
 
 // Whether some grain of the group `groupbit` is also moved by a time integrator.
@@ -156,9 +179,14 @@ bool FixCoupleSoil::integrated(int groupbit) const
   int integrators = 0;
   for (int i = 0; i < modify->nfix; i++)
     if (modify->fix[i]->time_integrate) integrators |= modify->fix[i]->groupbit;
+  return share_atoms(groupbit, integrators);
+}
+
+bool FixCoupleSoil::share_atoms(int groupbit, int otherbits) const
+{
   int local = 0;
   for (int i = 0; i < atom->nlocal && !local; i++)
-    if ((atom->mask[i] & groupbit) && (atom->mask[i] & integrators)) local = 1;
+    if ((atom->mask[i] & groupbit) && (atom->mask[i] & otherbits)) local = 1;
   int any = 0;
   MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, world);
   return any != 0;
@@ -177,7 +205,7 @@ void FixCoupleSoil::setup(int)
     return;
   }
   check_in_box();
-  apply<false>();
+  apply<false>([](int) { return true; }, [](int) {});
 }
 
 // LIGGGHTS drops a particle that has left a fixed boundary when it exchanges atoms, at the
@@ -207,7 +235,12 @@ void FixCoupleSoil::post_force(int)
   // Timed here, inside LIGGGHTS' step, so that the coupled run itself tells what its
   // per-step drag costs (soilFoam's breakdown), at the same machine speed as the rest.
   const double start = MPI_Wtime();
-  apply<true>();
+  const int *mask = atom->mask;
+  const int folded = folded_groupbits;
+  if (!folded)
+    apply<true>([](int) { return true; }, [](int) {});
+  else if (!(folded & 1))  // not group all: the others' drag is added here
+    apply<true>([mask, folded](int i) { return !(mask[i] & folded); }, [](int) {});
   stepseconds += MPI_Wtime() - start;
   ++nsteps;
   have_last = true;
@@ -296,8 +329,8 @@ void FixCoupleSoil::left_box(int i, int axis)
    drag (and buoyancy) from the current velocity and the frozen fluid state
 ------------------------------------------------------------------------- */
 
-template <bool Accumulate>
-void FixCoupleSoil::apply()
+template <bool Accumulate, class Select, class Finish>
+void FixCoupleSoil::apply(Select &&select, Finish &&finish)
 {
   double **v = atom->v;
   double **f = atom->f;
@@ -310,19 +343,42 @@ void FixCoupleSoil::apply()
     __builtin_prefetch(r + 8 * DragRecord::size, 1);
     __builtin_prefetch(r + 8 * DragRecord::size + 8, 0);
     __builtin_prefetch(r + 8 * DragRecord::size + 16, 0);
-    if (!soilcfd::GrainDrag::inFluid(r)) continue;  // its force was zeroed by begin_subcycle
-    ++coupled;
-    double force[3];
-    const unsigned flags = drag_->step<Accumulate>(fluid[i], r, v[i], dt, force, [&] { return grain(i); });
-    for (int k = 0; k < 3; k++) f[i][k] += force[k];
-    if (flags) {
-      ++evaluated;
-      if ((flags & soilcfd::GrainDrag::ExplicitUnstable) && !warned_explicit) warn_explicit(i);
-      if ((flags & soilcfd::GrainDrag::BeyondLaw) && !warned_law) warn_beyond_law(i);
+    if (!select(i)) continue;
+    if (soilcfd::GrainDrag::inFluid(r)) {  // else its force was zeroed by begin_subcycle
+      ++coupled;
+      double force[3];
+      const unsigned flags = drag_->step<Accumulate>(fluid[i], r, v[i], dt, force, [&] { return grain(i); });
+      for (int k = 0; k < 3; k++) f[i][k] += force[k];
+      if (flags) {
+        ++evaluated;
+        if ((flags & soilcfd::GrainDrag::ExplicitUnstable) && !warned_explicit) warn_explicit(i);
+        if ((flags & soilcfd::GrainDrag::BeyondLaw) && !warned_law) warn_beyond_law(i);
+      }
     }
+    finish(i);
   }
   evaluations += evaluated;
   if (Accumulate) grainsteps += coupled;
+}
+
+// nve/sphere's final_integrate, with each grain's drag added to its force just before
+void FixCoupleSoil::drag_and_kick(int groupbit, const Kick &kick)
+{
+  const double start = MPI_Wtime();
+  double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  const double *rmass = atom->rmass, *radius = atom->radius;
+  const int *mask = atom->mask;
+  auto halfKick = [&](int i) {
+    const double dtfm = kick.dtf / (rmass[i] * kick.massFactor);
+    for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
+    const double dtirotate = kick.dtfRotate / (radius[i] * radius[i] * rmass[i]);
+    for (int k = 0; k < 3; k++) omega[i][k] += dtirotate * torque[i][k];
+  };
+  if (groupbit & 1)  // group all
+    apply<true>([](int) { return true; }, halfKick);
+  else
+    apply<true>([mask, groupbit](int i) { return (mask[i] & groupbit) != 0; }, halfKick);
+  stepseconds += MPI_Wtime() - start;
 }
 
 /* ----------------------------------------------------------------------

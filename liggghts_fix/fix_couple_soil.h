@@ -59,6 +59,7 @@ class FixCoupleSoil : public Fix {
   long long drag_law_evaluations() const { return evaluations; }
   long long grain_steps() const { return grainsteps; }
   double step_seconds() const { return stepseconds; }
+  bool folds_integration() const { return folded_groupbits != 0; }  // nve/sphere/soil (init)
   int every() const { return every_; }
   soilcfd::Formulation model() const { return drag_->options().model; }
   bool implicit_drag() const { return drag_->options().implicit; }
@@ -68,12 +69,23 @@ class FixCoupleSoil : public Fix {
   const double *drag_data() const { return record ? record[0] : nullptr; }
   int steps_accumulated() const { return nsteps; }
 
+  // --- called by nve/sphere/soil (fix_nve_sphere_soil.h) ---
+  // nve/sphere's second half-kick: dtf / (mass * massFactor) for the velocity,
+  // dtfRotate / (radius^2 * mass) for the spin.
+  struct Kick { double dtf, massFactor, dtfRotate; };
+  // The drag and buoyancy of the grains in `groupbit`, added to their force, and the
+  // half-kick with that force: one pass instead of post_force's and nve/sphere's.
+  void drag_and_kick(int groupbit, const Kick &kick);
+
  private:
-  template <bool Accumulate> void apply();
+  // The drag of each grain that `select(i)` takes, added to its force; then `finish(i)`
+  template <bool Accumulate, class Select, class Finish> void apply(Select &&select, Finish &&finish);
   void check_in_box();
   soilcfd::Grain grain(int i) const;
   void left_box(int i, int axis);
   bool integrated(int groupbit) const;
+  bool share_atoms(int groupbit, int otherbits) const;  // some local atom, on any rank
+  void find_folding_integrators();
   void warn_explicit(int i);
   void warn_beyond_law(int i);
   [[noreturn]] void fail(const std::string &msg);
@@ -84,6 +96,7 @@ class FixCoupleSoil : public Fix {
   bool warned_law;                    // warn_beyond_law() said it already
   std::string drag_name;              // the keyword's value, for messages
   class FixGravity *gravity_fix;      // the script's fix gravity (init), NULL if none
+  int folded_groupbits;               // groups whose drag nve/sphere/soil adds (init), 0 if none
   std::string command_;
 
   double **fluid;                     // per atom: soilcfd::FluidRecord (written by the adapter)

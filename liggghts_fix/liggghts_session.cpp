@@ -1,8 +1,8 @@
 /* ----------------------------------------------------------------------
    soilcfd - the in-process LIGGGHTS session, the DEM engine "liggghts"
 
-   Creates LIGGGHTS on the CFD side's communicator, registers the fix style
-   couple/soil, runs the script and finds the one couple/soil fix in it. The
+   Creates LIGGGHTS on the CFD side's communicator, registers the fix styles
+   couple/soil and nve/sphere/soil, runs the script and finds the one couple/soil fix in it. The
    session throws ConfigError (naming the script) if the script is missing,
    has no such fix, runs the DEM itself (unless allowPreRun), integrates no
    motion, or has no grains and inserts none. Each run() then checks that no
@@ -21,11 +21,13 @@
 #include <cstring>
 #include <fstream>
 #include <map>
+#include <utility>
 
 #include "atom.h"
 #include "domain.h"
 #include "fix.h"
 #include "fix_couple_soil.h"
+#include "fix_nve_sphere_soil.h"
 #include "fix_gravity.h"
 #include "grain_census.h"
 #include "input.h"
@@ -53,9 +55,16 @@ struct FixMapAccess {
 };
 template struct FixMapAccess<&LAMMPS_NS::Modify::fix_map>;
 
-LAMMPS_NS::Fix *createFixCoupleSoil(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
-  return new LAMMPS_NS::FixCoupleSoil(lmp, narg, arg);
+template <class Style>
+LAMMPS_NS::Fix *createFix(LAMMPS_NS::LAMMPS *lmp, int narg, char **arg) {
+  return new Style(lmp, narg, arg);
 }
+
+// The fix styles this project adds to LIGGGHTS
+const std::pair<const char *, FixCreator> kFixStyles[] = {
+    {"couple/soil", &createFix<LAMMPS_NS::FixCoupleSoil>},
+    {"nve/sphere/soil", &createFix<LAMMPS_NS::FixNVESphereSoil>},
+};
 
 // LIGGGHTS 3.8 appends a random remark to one error message in five when its version names
 // the PUBLIC edition, through a pointer to a string already destroyed: bytes of garbage
@@ -145,7 +154,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     lmp_->screen = soilcfd::openLiggghtsScreen(printsToStdout_);
     gLammps = lmp_;
     soilcfd::setLiggghtsCommandSource(&currentCommand);
-    (lmp_->modify->*fixMapMember())->insert({"couple/soil", &createFixCoupleSoil});
+    for (const auto &style : kFixStyles) (lmp_->modify->*fixMapMember())->insert({style.first, style.second});
     soilcfd::setLiggghtsActivity("reading " + opt.script);
     scriptSteps_ = readScriptCountingRuns(lmp_, opt.script);
     soilcfd::setLiggghtsActivity("running the coupled sub-cycles");
@@ -212,6 +221,7 @@ class LiggghtsSession final : public soilcfd::DemEngine {
     st.grainSteps = fix_->grain_steps();
     st.evaluations = fix_->drag_law_evaluations();
     st.seconds = fix_->step_seconds();
+    st.withHalfKick = fix_->folds_integration();
     return st;
   }
 

@@ -164,6 +164,9 @@ opt_adaptive() {
   printf -v "$var" '%s' "$2"
 }
 
+# print_usage SCRIPT: the script's leading comment block, its usage (--help)
+print_usage() { awk 'NR == 1 { next } /^#/ { print; next } { exit }' "$1"; }
+
 # unknown_option OPTION ALLOWED: the message for an option the script does not know.
 unknown_option() { die "$PROG: unknown option '$1'; allowed: $2"; }
 

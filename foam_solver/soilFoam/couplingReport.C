@@ -39,16 +39,19 @@ void Foam::couplingReport::reportCouplingCost(const scalar wallSeconds) const
         + timers_.seconds(Phase::Forces) + timers_.seconds(Phase::Exchange);
     const scalar own = st.seconds + exchange;
     const scalar rest = wallSeconds - own;
-    char line[256];
+    // With nve/sphere/soil the loop also integrates: its time holds the half-kick that
+    // LIGGGHTS' own integrator would spend in a pass of its own.
+    const char* kick = st.withHalfKick ? "; with nve/sphere/soil's half-kick" : "";
+    char line[320];
     std::snprintf
     (
         line, sizeof line,
         "  of the DEM time, the fix's drag at every step %.3f s (%.1f ns per grain-step,"
-        " drag law evaluated at %.1f %% of them)\n"
+        " drag law evaluated at %.1f %% of them%s)\n"
         "coupling's own work (that drag + locate + void fraction + forces + exchange):"
         " %.3f s, %+.1f %% on the rest of the run\n",
         st.seconds, grainSteps > 0 ? 1e9*st.seconds*Pstream::nProcs()/grainSteps : 0.0,
-        grainSteps > 0 ? 100*evaluations/grainSteps : 0.0,
+        grainSteps > 0 ? 100*evaluations/grainSteps : 0.0, kick,
         own, rest > 0 ? 100*own/rest : 0.0
     );
     Info<< line << endl;

@@ -16,6 +16,10 @@ add_test(NAME bad_input COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input.sh ${
 # nothing created or deleted; two smoke runs into an unusual folder (allrun_faults.sh)
 add_test(NAME allrun_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/allrun_faults.sh ${OUT}/allrun-faults)
 set_tests_properties(allrun_faults PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 300)
+# nve/sphere/soil (the drag folded into the half-kick) on all, on a group and beside
+# nve/sphere: a sliding, spinning grain's path identical to nve/sphere's (tolerance 0)
+add_test(NAME folded_integrator COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/folded_integrator.sh ${OUT}/folded-integrator)
+set_tests_properties(folded_integrator PROPERTIES ENVIRONMENT "SOILCFD_SKIP_BUILD=1" LABELS integration TIMEOUT 300)
 # Faults at launch and during the run (numbers, keywords twice, MPI launch, scripts that
 # cannot be coupled, grains outside the mesh or lost, LIGGGHTS' errors): one clear message each
 add_test(NAME launch_faults COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/launch_faults.sh ${OUT}/launch-faults)

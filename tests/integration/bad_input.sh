@@ -70,6 +70,10 @@ expect_error dem_two_gravity_fixes "sed -i 's/^fix gravi .*/&\nfix gravi2 all gr
   "more than one 'fix gravity' (gravi, gravi2)"
 expect_error dem_freeze_before_fix "sed -i 's/^fix cfd .*/fix hold all freeze\n&/' $script" \
   "'fix hold freeze' is defined before this fix" "define it after the couple/soil fix"
+expect_error folding_integrator_freeze \
+  "sed -i -e 's/^fix integr all nve\/sphere$/fix integr all nve\/sphere\/soil/' -e 's/^fix cfd .*/&\nfix hold all freeze/' $script" \
+  "'fix hold freeze' zeroes the force of grains that 'fix integr nve/sphere/soil' integrates" \
+  "integrate the grains it holds with nve/sphere"
 expect_error unknown_model \
   "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \

@@ -59,6 +59,8 @@ struct StepDragStats {
   long long grainSteps = 0;   // particle-steps coupled to the fluid
   long long evaluations = 0;  // drag law evaluations among them (the rest reuse beta: slip_tol)
   double seconds = 0.0;       // wall time of the fix's per-step loop
+  bool withHalfKick = false;  // that loop also did the integrator's second half-kick
+                              // (nve/sphere/soil), which LIGGGHTS' own would do apart
 };
 
 class DemEngine {
