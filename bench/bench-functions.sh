@@ -37,7 +37,7 @@ PY
     || { tail "$dest/stdout.log"; die "DEM-only run failed; log: $dest/log.liggghts"; }
 }
 
-# end_and_repeat_options HELP_LINES ARGS...: the cloud benches' options, --end T (simulated
+# end_and_repeat_options ARGS...: the cloud benches' options, --end T (simulated
 # time per run, default 0.02 s = 40 couplings) and --repeat R (runs of each kind, default
 # 3; the fastest counts), into $end and $repeat; -h prints the calling script's usage.
 end_and_repeat_options() {

@@ -4,6 +4,7 @@
 
 #include "fix_couple_soil.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -33,7 +34,7 @@ using soilcfd::FluidRecord;
 FixCoupleSoil::FixCoupleSoil(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg),
   every_(100), warned_explicit(false), warned_law(false), gravity_fix(NULL), folded_groupbits(0),
-  fluid(NULL), record(NULL), record_rows(0), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false)
+  fluid(NULL), record(NULL), record_rows(0), forcerows(NULL), nsteps(0), evaluations(0), grainsteps(0), stepseconds(0.0), have_last(false), kicked(false)
 {
   for (int i = 0; i < narg; i++) { command_ += (i ? " " : ""); command_ += arg[i]; }
   command_ = "fix " + command_;
@@ -137,59 +138,78 @@ void FixCoupleSoil::init()
       gravity_fix = static_cast<FixGravity *>(other);
       gravityIds = other->id;
     }
-    // A fix that zeroes forces only holds integrated grains against the fluid's force if it
-    // acts after this one (LIGGGHTS applies post-force fixes in the order they were defined).
-    if (self < 0 && (strcmp(other->style, "freeze") == 0 || strcmp(other->style, "setforce") == 0) &&
-        integrated(other->groupbit))
-      fail(std::string("'fix ") + other->id + " " + other->style + "' is defined before this fix, so the fluid's "
-           "force is added after it has zeroed the forces and the grains it holds move; define it after "
-           "the couple/soil fix");
   }
   if (drag_->options().buoyancy && gravityIds.empty())
     fail("buoyancy needs the gravity vector: add 'fix ID all gravity MAG vector X Y Z' "
          "before this fix, or set 'buoyancy no'");
-  find_folding_integrators();
+  collect_group_conflicts(self);
+  check_group_conflicts();
 }
 
-// The grains an nve/sphere/soil integrates get their drag in its pass, after every
-// post-force fix: a fix that zeroes their force would no longer hold them.
-void FixCoupleSoil::find_folding_integrators()
+namespace {
+// Post-force fixes that set forces instead of adding to them: the fluid's force must come
+// before them, or it is added to what they have set.
+bool sets_forces(const char *style)
 {
+  static const char *const styles[] = {"freeze", "setforce", "aveforce", "lineforce", "planeforce", "enforce2d"};
+  for (const char *s : styles)
+    if (strcmp(style, s) == 0) return true;
+  return false;
+}
+
+std::string named(const Fix *f) { return std::string("'fix ") + f->id + " " + f->style + "'"; }
+}  // namespace
+
+// Scripts the drag cannot be added to as written: a grain in both groups of a conflict.
+// Which grains are in a group is only known from the atoms, and grains may be inserted
+// after init: the conflicts are checked at init and again at every sub-cycle's start.
+void FixCoupleSoil::collect_group_conflicts(int self)
+{
+  conflicts.clear();
   folded_groupbits = 0;
-  std::string folding;
-  for (int i = 0; i < modify->nfix; i++)
-    if (strcmp(modify->fix[i]->style, "nve/sphere/soil") == 0) {
-      folded_groupbits |= modify->fix[i]->groupbit;
-      if (folding.empty()) folding = std::string("'fix ") + modify->fix[i]->id + " nve/sphere/soil'";
-    }
-  if (!folded_groupbits) return;
-  for (int i = 0; i < modify->nfix; i++) {
-    Fix *other = modify->fix[i];
-    if ((strcmp(other->style, "freeze") == 0 || strcmp(other->style, "setforce") == 0) &&
-        share_atoms(other->groupbit, folded_groupbits))
-      fail(std::string("'fix ") + other->id + " " + other->style + "' zeroes the force of grains that " + folding +
-           " integrates, which adds their drag after every such fix, so they would move: integrate the "
-           "grains it holds with nve/sphere");
-  }
-}
-
-// Whether some grain of the group `groupbit` is also moved by a time integrator.
-bool FixCoupleSoil::integrated(int groupbit) const
-{
   int integrators = 0;
-  for (int i = 0; i < modify->nfix; i++)
-    if (modify->fix[i]->time_integrate) integrators |= modify->fix[i]->groupbit;
-  return share_atoms(groupbit, integrators);
+  std::vector<const Fix *> folding, setting;
+  for (int i = 0; i < modify->nfix; i++) {
+    const Fix *other = modify->fix[i];
+    if (other->time_integrate) integrators |= other->groupbit;
+    if (strcmp(other->style, "nve/sphere/soil") == 0) {
+      folding.push_back(other);
+      folded_groupbits |= other->groupbit;
+    }
+    if (sets_forces(other->style)) setting.push_back(other);
+  }
+  // LIGGGHTS applies post-force fixes in the order they were defined
+  for (const Fix *f : setting)
+    if (std::find(modify->fix, modify->fix + self, f) != modify->fix + self)
+      conflicts.push_back({f->groupbit, integrators,
+                           named(f) + " is defined before this fix, so the fluid's force is added after it "
+                           "has set the forces and the grains it holds move; define it after the couple/soil fix"});
+  // nve/sphere/soil adds the drag of its grains after every post-force fix
+  for (const Fix *f : setting)
+    for (const Fix *fold : folding)
+      conflicts.push_back({f->groupbit, fold->groupbit,
+                           named(f) + " sets the force of grains that " + named(fold) + " integrates, which "
+                           "adds their drag after every post-force fix, so it is added to the force set: "
+                           "integrate the grains it holds with nve/sphere"});
+  for (size_t a = 0; a < folding.size(); a++)
+    for (size_t b = a + 1; b < folding.size(); b++)
+      conflicts.push_back({folding[a]->groupbit, folding[b]->groupbit,
+                           named(folding[a]) + " and " + named(folding[b]) + " both integrate some grains, "
+                           "and each would add their drag again: give each grain one integrator"});
 }
 
-bool FixCoupleSoil::share_atoms(int groupbit, int otherbits) const
+void FixCoupleSoil::check_group_conflicts()
 {
-  int local = 0;
-  for (int i = 0; i < atom->nlocal && !local; i++)
-    if ((atom->mask[i] & groupbit) && (atom->mask[i] & otherbits)) local = 1;
-  int any = 0;
-  MPI_Allreduce(&local, &any, 1, MPI_INT, MPI_MAX, world);
-  return any != 0;
+  if (conflicts.empty()) return;
+  const int none = static_cast<int>(conflicts.size());
+  int local = none;
+  const int *mask = atom->mask;
+  for (int i = 0; i < atom->nlocal && local == none; i++)
+    for (int c = 0; c < none; c++)
+      if ((mask[i] & conflicts[c].bitsA) && (mask[i] & conflicts[c].bitsB)) { local = c; break; }
+  int first = none;
+  MPI_Allreduce(&local, &first, 1, MPI_INT, MPI_MIN, world);
+  if (first < none) fail(conflicts[first].message);
 }
 
 void FixCoupleSoil::setup(int)
@@ -255,6 +275,7 @@ void FixCoupleSoil::begin_subcycle()
   drag_->setGravity(gravity);
   // A particle with a position that is not a number may never trigger a reneighbouring
   check_in_box();
+  check_group_conflicts();  // grains inserted since
   const int n = atom->nlocal;
   for (int i = 0; i < n; i++) drag_->begin(fluid[i], record[i], grain(i), nsteps);
   nsteps = 0;
@@ -368,7 +389,9 @@ void FixCoupleSoil::drag_and_kick(int groupbit, const Kick &kick)
   double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *rmass = atom->rmass, *radius = atom->radius;
   const int *mask = atom->mask;
+  bool any = false;
   auto halfKick = [&](int i) {
+    any = true;
     const double dtfm = kick.dtf / (rmass[i] * kick.massFactor);
     for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
     const double dtirotate = kick.dtfRotate / (radius[i] * radius[i] * rmass[i]);
@@ -378,6 +401,7 @@ void FixCoupleSoil::drag_and_kick(int groupbit, const Kick &kick)
     apply<true>([](int) { return true; }, halfKick);
   else
     apply<true>([mask, groupbit](int i) { return (mask[i] & groupbit) != 0; }, halfKick);
+  kicked = kicked || any;
   stepseconds += MPI_Wtime() - start;
 }
 

@@ -25,6 +25,7 @@ FixStyle(couple/soil,FixCoupleSoil)
 #include <cmath>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "fix.h"
 #include "soilcfd/formulation.hpp"
@@ -59,7 +60,7 @@ class FixCoupleSoil : public Fix {
   long long drag_law_evaluations() const { return evaluations; }
   long long grain_steps() const { return grainsteps; }
   double step_seconds() const { return stepseconds; }
-  bool folds_integration() const { return folded_groupbits != 0; }  // nve/sphere/soil (init)
+  bool folds_integration() const { return kicked; }  // nve/sphere/soil integrated grains here
   int every() const { return every_; }
   soilcfd::Formulation model() const { return drag_->options().model; }
   bool implicit_drag() const { return drag_->options().implicit; }
@@ -83,9 +84,8 @@ class FixCoupleSoil : public Fix {
   void check_in_box();
   soilcfd::Grain grain(int i) const;
   void left_box(int i, int axis);
-  bool integrated(int groupbit) const;
-  bool share_atoms(int groupbit, int otherbits) const;  // some local atom, on any rank
-  void find_folding_integrators();
+  void collect_group_conflicts(int self);  // self: this fix's index among the fixes
+  void check_group_conflicts();            // fails if some grain, on any rank, is in one
   void warn_explicit(int i);
   void warn_beyond_law(int i);
   [[noreturn]] void fail(const std::string &msg);
@@ -97,6 +97,8 @@ class FixCoupleSoil : public Fix {
   std::string drag_name;              // the keyword's value, for messages
   class FixGravity *gravity_fix;      // the script's fix gravity (init), NULL if none
   int folded_groupbits;               // groups whose drag nve/sphere/soil adds (init), 0 if none
+  struct GroupConflict { int bitsA, bitsB; std::string message; };
+  std::vector<GroupConflict> conflicts;  // a grain in groups A and B is refused (init)
   std::string command_;
 
   double **fluid;                     // per atom: soilcfd::FluidRecord (written by the adapter)
@@ -109,6 +111,7 @@ class FixCoupleSoil : public Fix {
   long long evaluations, grainsteps;  // drag law evaluations against grain-steps (slip_tol)
   double stepseconds;                 // wall time of post_force: the per-step drag's cost
   bool have_last;                     // the record holds a last step's force (run or restart)
+  bool kicked;                        // drag_and_kick integrated grains on this rank
 };
 
 }  // namespace LAMMPS_NS

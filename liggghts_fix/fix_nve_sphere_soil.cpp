@@ -30,8 +30,8 @@ void FixNVESphereSoil::init()
       couple = static_cast<FixCoupleSoil *>(modify->fix[i]);
   if (!couple)
     error->all(HERE, (std::string("fix ") + id + " nve/sphere/soil: folds the drag of a couple/soil fix into "
-                      "the integration, and the script has none; define 'fix ID all couple/soil ...', or "
-                      "integrate with nve/sphere").c_str());
+                      "the integration, and none is defined before this run; define 'fix ID all couple/soil "
+                      "...' first, or integrate with nve/sphere").c_str());
 }
 
 // nve/sphere's second half-kick, the grains' drag and buoyancy added to their force first

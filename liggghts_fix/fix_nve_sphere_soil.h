@@ -11,8 +11,9 @@
    in a contact-free suspension, where those passes are most of a DEM step, that
    is what the coupling costs. Same positions and velocities as nve/sphere with
    couple/soil, to rounding (the drag is added after every post-force fix, not
-   in couple/soil's place among them). A grain whose force a later fix must
-   zero (freeze, setforce) cannot be integrated so: the fix says so.
+   in couple/soil's place among them). A grain whose force a fix sets (freeze,
+   setforce, aveforce, ...) cannot be integrated so, nor a grain that two of
+   these fixes integrate: couple/soil says so.
    docs/user/fix_couple_soil.md.
 ------------------------------------------------------------------------- */
 

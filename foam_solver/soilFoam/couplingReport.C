@@ -48,11 +48,11 @@ void Foam::couplingReport::reportCouplingCost(const scalar wallSeconds) const
         line, sizeof line,
         "  of the DEM time, the fix's drag at every step %.3f s (%.1f ns per grain-step,"
         " drag law evaluated at %.1f %% of them%s)\n"
-        "coupling's own work (that drag + locate + void fraction + forces + exchange):"
+        "coupling's own work (that drag%s + locate + void fraction + forces + exchange):"
         " %.3f s, %+.1f %% on the rest of the run\n",
         st.seconds, grainSteps > 0 ? 1e9*st.seconds*Pstream::nProcs()/grainSteps : 0.0,
         grainSteps > 0 ? 100*evaluations/grainSteps : 0.0, kick,
-        own, rest > 0 ? 100*own/rest : 0.0
+        st.withHalfKick ? " and half-kick" : "", own, rest > 0 ? 100*own/rest : 0.0
     );
     Info<< line << endl;
     if (Pstream::parRun())

@@ -72,8 +72,14 @@ expect_error dem_freeze_before_fix "sed -i 's/^fix cfd .*/fix hold all freeze\n&
   "'fix hold freeze' is defined before this fix" "define it after the couple/soil fix"
 expect_error folding_integrator_freeze \
   "sed -i -e 's/^fix integr all nve\/sphere$/fix integr all nve\/sphere\/soil/' -e 's/^fix cfd .*/&\nfix hold all freeze/' $script" \
-  "'fix hold freeze' zeroes the force of grains that 'fix integr nve/sphere/soil' integrates" \
+  "'fix hold freeze' sets the force of grains that 'fix integr nve/sphere/soil' integrates" \
   "integrate the grains it holds with nve/sphere"
+expect_error folding_integrator_aveforce \
+  "sed -i -e 's/^fix integr all nve\/sphere$/fix integr all nve\/sphere\/soil/' -e 's/^fix cfd .*/&\nfix even all aveforce NULL NULL 0.0/' $script" \
+  "'fix even aveforce' sets the force of grains that 'fix integr nve/sphere/soil' integrates"
+expect_error folding_integrators_overlap \
+  "sed -i -e 's/^fix integr all nve\/sphere$/group grain id 1\nfix integr all nve\/sphere\/soil\nfix integr2 grain nve\/sphere\/soil/' $script" \
+  "'fix integr nve/sphere/soil' and 'fix integr2 nve/sphere/soil' both integrate some grains" "give each grain one integrator"
 expect_error unknown_model \
   "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \
