@@ -241,6 +241,7 @@ def main():
         "contact_force_mean": mean_f, "contact_force_cov": cov_f,
         "water": water, "homogeneity": homogeneity,
         "void_ratio_cov": homogeneity["void_ratio_cov"], "force_tail_beta": homogeneity["force_tail_beta"],
+        "void_ratio_cavity_cells": homogeneity["void_ratio_cavity_cells"],
         "fabric_anisotropy_core": homogeneity["fabric_core"].get("anisotropy"),
         "fabric_anisotropy_flank": homogeneity["fabric_flank"].get("anisotropy"),
         "fabric_anisotropy_xz_core": homogeneity["fabric_core"].get("anisotropy_xz"),
@@ -273,6 +274,11 @@ def main():
           + (f"; total base load (contacts + pore water) / (grains' + water's weight) = "
              f"{summary['base_load_total_over_weights']:.4f}, without the hydrostatic part "
              f"{summary['base_load_less_hydrostatic_over_weights_less_hydrostatic']:.3f}" if water else ""))
+    if homogeneity["void_ratio_cavity_cells"]:
+        print(f"WARNING: sandpile {a.variant}: {homogeneity['void_ratio_cavity_cells']} of the "
+              f"{homogeneity['void_ratio_cells']} void-ratio cells inside the pile are cavities (solid fraction below "
+              f"{fabric.CAVITY_FRACTION:.2f} of the median cell's): the void ratio CoV "
+              f"{homogeneity['void_ratio_cov']:.3f} counts them (summary.json: void_ratio_cavity_cells)")
 
     plt = plotting.pyplot()
     if plt is not None:

@@ -33,7 +33,7 @@ FIELDS = ["dip_ratio", "dip_ratio_ring", "pile_height", "angle_of_repose_deg", "
           "base_force_over_weight_less_fluid_force", "base_load_total_over_weights", "wall_seconds",
           "void_ratio_cov", "force_tail_beta", "fabric_anisotropy_xz_core", "fabric_anisotropy_xz_flank",
           "fabric_anisotropy_core", "fabric_anisotropy_flank", "base_force_in_profile", "pile_centroid_off_axis",
-          "angle_of_repose_flank_deg", "height_ratio_ring", "dip_ratio_ring_over_height"]
+          "angle_of_repose_flank_deg", "height_ratio_ring", "dip_ratio_ring_over_height", "void_ratio_cavity_cells"]
 HOMOGENEITY = [("void_ratio_cov", "void ratio CoV"), ("contact_force_cov", "contact-force CoV"),
                ("force_tail_beta", "force tail beta"), ("fabric_anisotropy_xz_core", "fabric anisotropy (x-z), core"),
                ("fabric_anisotropy_xz_flank", "fabric anisotropy (x-z), flank")]
@@ -135,6 +135,12 @@ def main():
             cells = [f"{f * g[k]['mean']:{fmt}} ± {f * g[k]['se']:{fmt}} ({g[k]['n']})" if k in g else "—"
                      for k, _, f, fmt in shape]
             lines.append(f"| {c} | {v} | " + " | ".join(cells) + " |")
+    cavities = [e for _, e in kept if e.get("void_ratio_cavity_cells")]
+    if cavities:
+        lines += ["", "Void ratio CoV counting cavities under the surface (cells less than a third as full as the "
+                  "median one; analyze.py): " + "; ".join(
+                      f"{e['contact']} {e['variant']} seed {e['seed']} ({e['void_ratio_cavity_cells']} cells, CoV "
+                      f"{e['void_ratio_cov']:.3f})" for e in cavities)]
     if failing:
         lines += ["", "Left out, failing the pile checks: " + "; ".join(
             f"{e['contact']} {e['variant']} seed {e['seed']} ({'; '.join(e['check_failures'])})" for _, e in failing)]

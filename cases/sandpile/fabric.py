@@ -4,7 +4,10 @@
   wide and 2 d1 high, geometry.py); in each cell that
   lies wholly inside the pile (its top 1.5 d2 below the free surface of its column, its
   bottom above the base grains), e = (1 - phi) / phi with phi the volume of the grains whose
-  centres are in it over the cell's; the coefficient of variation of e over the cells;
+  centres are in it over the cell's; the coefficient of variation of e over the cells. A
+  cell with phi below a third of the cells' median is counted as a cavity (a void under an
+  arch of the surface that the margin did not hold off): e grows without bound as phi goes
+  to 0, so one such cell can carry the CoV, and the count says when it does;
 - contact forces between grains: the coefficient of variation of |f| / <f>, and the
   exponential tail P(f / <f>) ~ exp(-beta f / <f>) fitted to the histogram above the mean
   (least squares on the log of the counts);
@@ -24,8 +27,12 @@ import math
 import numpy as np
 
 
+CAVITY_FRACTION = 1 / 3   # a cell this much emptier than the median one is a cavity
+
+
 def void_ratio_cov(pile, z_base, surface, dr, geom, d2):
-    """CoV of the cells' void ratio, the number of cells and their mean void ratio."""
+    """CoV of the cells' void ratio, the number of cells, their mean void ratio, and the
+    number of cavities among them."""
     x = np.array([q["x"] for q in pile])
     r = np.array([geom.radius(q["x"], q["y"]) for q in pile])
     z = np.array([q["z"] for q in pile]) - z_base
@@ -44,9 +51,11 @@ def void_ratio_cov(pile, z_base, surface, dr, geom, d2):
                     cells.append((1 - phi) / phi)
                 z0 += dr
     if len(cells) < 2:
-        return None, len(cells), None
+        return None, len(cells), None, 0
     e = np.array(cells)
-    return float(e.std(ddof=1) / e.mean()), len(cells), float(e.mean())
+    phi = 1 / (1 + e)
+    cavities = int((phi < CAVITY_FRACTION * np.median(phi)).sum())
+    return float(e.std(ddof=1) / e.mean()), len(cells), float(e.mean()), cavities
 
 
 def force_tail(mags):
@@ -95,10 +104,11 @@ def fabric(contacts, base_ids, geom, x_lo, x_hi, z_base, z_top):
 
 
 def measure(pile, contacts, base_ids, z_base, surface, extent, height, dr, geom, d2, mags):
-    cov_e, n_cells, e_mean = void_ratio_cov(pile, z_base, surface, dr, geom, d2)
+    cov_e, n_cells, e_mean, cavities = void_ratio_cov(pile, z_base, surface, dr, geom, d2)
     cov_f, beta = force_tail(mags)
     z_top = z_base + 2 / 3 * height
     return {"void_ratio_cov": cov_e, "void_ratio_mean": e_mean, "void_ratio_cells": n_cells,
+            "void_ratio_cavity_cells": cavities,
             "contact_force_cov_norm": cov_f, "force_tail_beta": beta,
             "fabric_core": fabric(contacts, base_ids, geom, 0.0, extent / 3, z_base, z_top),
             "fabric_flank": fabric(contacts, base_ids, geom, extent / 3, 2 * extent / 3, z_base, z_top)}
