@@ -1,11 +1,12 @@
 # Helpers shared by the bench scripts (source it after tools/case-functions.sh).
 
 # dem_only COUPLED_RUN OUT END NP: the coupled cloud run's LIGGGHTS script without the fix
-# couple/soil (integrated with LIGGGHTS' nve/sphere), run standalone for the DEM steps of END simulated seconds on NP ranks, with
-# the variables exactly as soilFoam handed them (read from couplingProperties itself, not
-# through foamDictionary, which prints six digits: s 0.0005 instead of 0.00049999961 turns
-# the overlapping lattice into one exactly touching, without contact forces: a DEM-only run
-# a fifth cheaper than the scene it stands for). Its log: OUT/log.liggghts.
+# couple/soil (integrated with LIGGGHTS' nve/sphere), run standalone for the DEM steps of
+# END simulated seconds on NP ranks, with the variables exactly as soilFoam handed them
+# (read from couplingProperties itself, not through foamDictionary, which prints six
+# digits: s 0.0005 instead of 0.00049999961 turns the overlapping lattice into one exactly
+# touching, without contact forces: a DEM-only run a fifth cheaper than the scene it
+# stands for). Its log: OUT/log.liggghts.
 dem_only() {
   local run=$1 dest=$2 end=$3 np=$4
   local dem="$run/run/DEM" script="$run/run/DEM/in.demonly"

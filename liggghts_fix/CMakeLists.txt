@@ -1,6 +1,6 @@
 # The LIGGGHTS side: the fix styles couple/soil and nve/sphere/soil, and the in-process
-# session that creates LIGGGHTS, registers the styles and drives it. Compiled with Debian's LIGGGHTS ABI defines
-# (carried by the LIGGGHTS::liggghts imported target).
+# session that creates LIGGGHTS, registers the styles and drives it. Compiled with
+# Debian's LIGGGHTS ABI defines (carried by the LIGGGHTS::liggghts imported target).
 #
 # An OBJECT library: its object files go into the program that links it (soilFoam) as they
 # are, and a linker keeps every object file it is given. The session registers itself as

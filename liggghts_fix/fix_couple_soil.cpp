@@ -4,7 +4,6 @@
 
 #include "fix_couple_soil.h"
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -168,7 +167,7 @@ void FixCoupleSoil::collect_group_conflicts(int self)
   conflicts.clear();
   folded_groupbits = 0;
   int integrators = 0;
-  std::vector<const Fix *> folding, setting;
+  std::vector<const Fix *> folding, setting, before;
   for (int i = 0; i < modify->nfix; i++) {
     const Fix *other = modify->fix[i];
     if (other->time_integrate) integrators |= other->groupbit;
@@ -176,14 +175,15 @@ void FixCoupleSoil::collect_group_conflicts(int self)
       folding.push_back(other);
       folded_groupbits |= other->groupbit;
     }
-    if (sets_forces(other->style)) setting.push_back(other);
+    if (sets_forces(other->style)) {
+      setting.push_back(other);
+      if (i < self) before.push_back(other);  // LIGGGHTS applies post-force fixes in this order
+    }
   }
-  // LIGGGHTS applies post-force fixes in the order they were defined
-  for (const Fix *f : setting)
-    if (std::find(modify->fix, modify->fix + self, f) != modify->fix + self)
-      conflicts.push_back({f->groupbit, integrators,
-                           named(f) + " is defined before this fix, so the fluid's force is added after it "
-                           "has set the forces and the grains it holds move; define it after the couple/soil fix"});
+  for (const Fix *f : before)
+    conflicts.push_back({f->groupbit, integrators,
+                         named(f) + " is defined before this fix, so the fluid's force is added after it "
+                         "has set the forces and the grains it holds move; define it after the couple/soil fix"});
   // nve/sphere/soil adds the drag of its grains after every post-force fix
   for (const Fix *f : setting)
     for (const Fix *fold : folding)
@@ -351,13 +351,14 @@ void FixCoupleSoil::left_box(int i, int axis)
 ------------------------------------------------------------------------- */
 
 template <bool Accumulate, class Select, class Finish>
-void FixCoupleSoil::apply(Select &&select, Finish &&finish)
+int FixCoupleSoil::apply(Select &&select, Finish &&finish)
 {
   double **v = atom->v;
   double **f = atom->f;
   const int nlocal = atom->nlocal;
   const double dt = update->dt;
   long long coupled = 0, evaluated = 0;
+  int taken = 0;
   double *const records = record[0];  // one block (grow_arrays)
   for (int i = 0; i < nlocal; i++) {
     double *r = records + static_cast<size_t>(i) * DragRecord::size;
@@ -365,6 +366,7 @@ void FixCoupleSoil::apply(Select &&select, Finish &&finish)
     __builtin_prefetch(r + 8 * DragRecord::size + 8, 0);
     __builtin_prefetch(r + 8 * DragRecord::size + 16, 0);
     if (!select(i)) continue;
+    ++taken;
     if (soilcfd::GrainDrag::inFluid(r)) {  // else its force was zeroed by begin_subcycle
       ++coupled;
       double force[3];
@@ -380,6 +382,7 @@ void FixCoupleSoil::apply(Select &&select, Finish &&finish)
   }
   evaluations += evaluated;
   if (Accumulate) grainsteps += coupled;
+  return taken;
 }
 
 // nve/sphere's final_integrate, with each grain's drag added to its force just before
@@ -389,19 +392,16 @@ void FixCoupleSoil::drag_and_kick(int groupbit, const Kick &kick)
   double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *rmass = atom->rmass, *radius = atom->radius;
   const int *mask = atom->mask;
-  bool any = false;
   auto halfKick = [&](int i) {
-    any = true;
     const double dtfm = kick.dtf / (rmass[i] * kick.massFactor);
     for (int k = 0; k < 3; k++) v[i][k] += dtfm * f[i][k];
     const double dtirotate = kick.dtfRotate / (radius[i] * radius[i] * rmass[i]);
     for (int k = 0; k < 3; k++) omega[i][k] += dtirotate * torque[i][k];
   };
-  if (groupbit & 1)  // group all
-    apply<true>([](int) { return true; }, halfKick);
-  else
-    apply<true>([mask, groupbit](int i) { return (mask[i] & groupbit) != 0; }, halfKick);
-  kicked = kicked || any;
+  const int taken = (groupbit & 1)  // group all
+      ? apply<true>([](int) { return true; }, halfKick)
+      : apply<true>([mask, groupbit](int i) { return (mask[i] & groupbit) != 0; }, halfKick);
+  kicked = kicked || taken > 0;
   stepseconds += MPI_Wtime() - start;
 }
 

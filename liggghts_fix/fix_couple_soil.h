@@ -79,8 +79,9 @@ class FixCoupleSoil : public Fix {
   void drag_and_kick(int groupbit, const Kick &kick);
 
  private:
-  // The drag of each grain that `select(i)` takes, added to its force; then `finish(i)`
-  template <bool Accumulate, class Select, class Finish> void apply(Select &&select, Finish &&finish);
+  // The drag of each grain that `select(i)` takes, added to its force; then `finish(i)`.
+  // Returns how many grains it took.
+  template <bool Accumulate, class Select, class Finish> int apply(Select &&select, Finish &&finish);
   void check_in_box();
   soilcfd::Grain grain(int i) const;
   void left_box(int i, int axis);
@@ -109,7 +110,8 @@ class FixCoupleSoil : public Fix {
                                       // step, the fix's per-atom output f_ID[1..3]
   int nsteps;
   long long evaluations, grainsteps;  // drag law evaluations against grain-steps (slip_tol)
-  double stepseconds;                 // wall time of post_force: the per-step drag's cost
+  double stepseconds;                 // wall time of post_force and drag_and_kick: the per-step
+                                      // drag's cost (with nve/sphere/soil, its half-kick's too)
   bool have_last;                     // the record holds a last step's force (run or restart)
   bool kicked;                        // drag_and_kick integrated grains on this rank
 };

@@ -2,8 +2,8 @@
    soilcfd - the in-process LIGGGHTS session, the DEM engine "liggghts"
 
    Creates LIGGGHTS on the CFD side's communicator, registers the fix styles
-   couple/soil and nve/sphere/soil, runs the script and finds the one couple/soil fix in it. The
-   session throws ConfigError (naming the script) if the script is missing,
+   couple/soil and nve/sphere/soil, runs the script and finds the one couple/soil
+   fix in it. The session throws ConfigError (naming the script) if the script is missing,
    has no such fix, runs the DEM itself (unless allowPreRun), integrates no
    motion, or has no grains and inserts none. Each run() then checks that no
    grain was lost (RunError).

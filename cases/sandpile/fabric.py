@@ -48,12 +48,12 @@ def void_ratio_cov(pile, z_base, surface, dr, geom, d2):
             while z0 + dr <= top - 1.5 * d2:
                 phi = vol[column & (z >= z0) & (z < z0 + dr)].sum() / volume
                 if phi > 0:
-                    cells.append((1 - phi) / phi)
+                    cells.append(phi)
                 z0 += dr
     if len(cells) < 2:
         return None, len(cells), None, 0
-    e = np.array(cells)
-    phi = 1 / (1 + e)
+    phi = np.array(cells)
+    e = (1 - phi) / phi
     cavities = int((phi < CAVITY_FRACTION * np.median(phi)).sum())
     return float(e.std(ddof=1) / e.mean()), len(cells), float(e.mean()), cavities
 
