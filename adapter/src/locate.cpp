@@ -22,23 +22,6 @@ void StructuredGridLocator::embed(Vec3 globalOrigin, std::array<int, 3> globalCe
   offset_ = offset;
 }
 
-int StructuredGridLocator::cellAt(int i, int j, int k) const {
-  i -= offset_[0];
-  j -= offset_[1];
-  k -= offset_[2];
-  if (i < 0 || j < 0 || k < 0 || i >= piece_[0] || j >= piece_[1] || k >= piece_[2]) return -1;
-  return cellOfLattice_[i + piece_[0] * (j + piece_[1] * k)];
-}
-
-bool StructuredGridLocator::inLattice(Vec3 x) const {
-  const double c[3] = {x.x, x.y, x.z};
-  for (int a = 0; a < 3; ++a) {
-    const double f = (c[a] - origin_[a]) / spacing_[a];
-    if (!(f >= 0.0 && f < n_[a])) return false;  // also rejects NaN
-  }
-  return true;
-}
-
 int StructuredGridLocator::locate(Vec3 x, int /*hint*/) const {
   if (!inLattice(x)) return -1;
   return cellAt(static_cast<int>((x.x - origin_[0]) / spacing_[0]),

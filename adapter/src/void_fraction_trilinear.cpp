@@ -21,31 +21,61 @@ class Trilinear final : public VoidFractionModel {
   double distribute(Vec3 centre, double, int, const CellLocator& locator,
                     std::vector<CellShare>& out) const override {
     const StructuredGridLocator* grid = locator.lattice();
-    // On the whole lattice, keeping this rank's cells: pieces add up to 1 across ranks.
-    if (!grid || !grid->inLattice(centre)) return 0.0;
+    if (!grid) return 0.0;
     const double x[3] = {centre.x, centre.y, centre.z};
-    int lo[3], hi[3];
-    double w[3];
+    int index[3][2];      // per axis: the lattice index of the cell centre below and above x
+    double weight[3][2];  // and their hat-function weights
+    bool clamped = false;
     for (int a = 0; a < 3; ++a) {
-      const double f = (x[a] - grid->origin(a)) / grid->spacing(a) - 0.5;  // in cell-centre units
+      const double cells = (x[a] - grid->origin(a)) / grid->spacing(a);
+      // On the whole lattice (StructuredGridLocator::inLattice), keeping this rank's
+      // cells: the pieces add up to 1 across ranks.
+      if (!(cells >= 0.0 && cells < grid->n(a))) return 0.0;
+      const double f = cells - 0.5;  // in cell-centre units
       const int i = static_cast<int>(std::floor(f));
-      w[a] = f - i;
-      lo[a] = i < 0 ? 0 : (i >= grid->n(a) ? grid->n(a) - 1 : i);
-      hi[a] = i + 1 >= grid->n(a) ? grid->n(a) - 1 : (i + 1 < 0 ? 0 : i + 1);
+      const double w = f - i;
+      const int last = grid->n(a) - 1;
+      index[a][0] = i < 0 ? 0 : (i > last ? last : i);
+      index[a][1] = i + 1 > last ? last : (i + 1 < 0 ? 0 : i + 1);
+      weight[a][0] = 1 - w;
+      weight[a][1] = w;
+      clamped = clamped || index[a][0] == index[a][1];
     }
-    const std::size_t first = out.size();
+    CellShare found[8];
+    int count = 0;
     double given = 0.0;
+    int block[8];
+    if (!clamped && grid->blockAt(index[0][0], index[1][0], index[2][0], block)) {
+      // All eight cells distinct and this rank's: the common case, without look-ups per cell
+      for (int c = 0; c < 8; ++c) {
+        const double share = weight[0][c & 1] * weight[1][(c >> 1) & 1] * weight[2][c >> 2];
+        if (share <= 0.0) continue;
+        given += share;
+        found[count].cell = block[c];
+        found[count].share = share;
+        ++count;
+      }
+      out.insert(out.end(), found, found + count);
+      return given;
+    }
+    // Clamped at the lattice's boundary (cells repeat: their shares merge) or at another
+    // rank's piece (its cells are skipped)
     for (int c = 0; c < 8; ++c) {
-      const int ii = (c & 1) ? hi[0] : lo[0], jj = (c & 2) ? hi[1] : lo[1], kk = (c & 4) ? hi[2] : lo[2];
-      const double share = ((c & 1) ? w[0] : 1 - w[0]) * ((c & 2) ? w[1] : 1 - w[1]) * ((c & 4) ? w[2] : 1 - w[2]);
-      const int cell = grid->cellAt(ii, jj, kk);
+      const int bx = c & 1, by = (c >> 1) & 1, bz = c >> 2;
+      const double share = weight[0][bx] * weight[1][by] * weight[2][bz];
+      const int cell = grid->cellAt(index[0][bx], index[1][by], index[2][bz]);
       if (share <= 0.0 || cell < 0) continue;
       given += share;
       bool merged = false;
-      for (std::size_t k = first; k < out.size(); ++k)
-        if (out[k].cell == cell) { out[k].share += share; merged = true; break; }
-      if (!merged) out.push_back({cell, share});
+      for (int k = 0; k < count; ++k)
+        if (found[k].cell == cell) { found[k].share += share; merged = true; break; }
+      if (!merged) {
+        found[count].cell = cell;
+        found[count].share = share;
+        ++count;
+      }
     }
+    out.insert(out.end(), found, found + count);
     return given;
   }
 

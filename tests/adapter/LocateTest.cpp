@@ -35,6 +35,37 @@ TEST(Locate, StructuredIsDetectedWhateverTheCellNumbering) {
   }
 }
 
+// blockAt is the trilinear model's look-up of a 2 x 2 x 2 block at once: the same cells
+// as cellAt, on a whole lattice and on a piece of a larger one (a rank's), and refused
+// where any of the eight is not the piece's.
+TEST(Locate, BlockAtGivesCellAtsEightCellsOrNone) {
+  BoxSpec s{{-0.1, 0.2, 0.0}, {0.01, 0.02, 0.015}, 5, 4, 6};
+  const PolyMesh m = test::hexMesh(s, test::shuffled(5 * 4 * 6, 11));
+  for (const bool piece : {false, true}) {
+    auto loc = StructuredGridLocator::detect(m);
+    ASSERT_TRUE(loc);
+    const int off[3] = {piece ? 2 : 0, piece ? 1 : 0, piece ? 3 : 0};
+    if (piece) loc->embed({-0.12, 0.18, -0.045}, {9, 7, 12}, {off[0], off[1], off[2]});
+    int accepted = 0;
+    for (int i = -1; i < 9; ++i)
+      for (int j = -1; j < 7; ++j)
+        for (int k = -1; k < 12; ++k) {
+          int cells[8] = {-7, -7, -7, -7, -7, -7, -7, -7};
+          const bool all = loc->blockAt(i, j, k, cells);
+          bool inside = true;
+          for (int c = 0; c < 8; ++c) {
+            const int expected = loc->cellAt(i + (c & 1), j + ((c >> 1) & 1), k + (c >> 2));
+            inside = inside && expected >= 0;
+            if (all) EXPECT_EQ(cells[c], expected) << i << " " << j << " " << k << " corner " << c;
+            else EXPECT_EQ(cells[c], -7);
+          }
+          EXPECT_EQ(all, inside) << i << " " << j << " " << k;
+          accepted += all;
+        }
+    EXPECT_EQ(accepted, 4 * 3 * 5);  // the blocks that fit in the 5 x 4 x 6 cells
+  }
+}
+
 TEST(Locate, GeneralAgreesWithBruteForceOnHexMesh) {
   BoxSpec s{{0, 0, 0}, {0.5, 0.25, 1.0}, 6, 5, 4};
   const PolyMesh m = test::hexMesh(s, test::shuffled(120, 3));

@@ -98,9 +98,13 @@ class StructuredGridLocator final : public CellLocator {
   double origin(int axis) const { return origin_[axis]; }
   double spacing(int axis) const { return spacing_[axis]; }
   int n(int axis) const { return n_[axis]; }
-  int cellAt(int i, int j, int k) const;
+  // Inline: the void-fraction models call them for each of a particle's cells
+  inline int cellAt(int i, int j, int k) const;
   // True if x lies in the whole lattice (this rank's piece or another's).
-  bool inLattice(Vec3 x) const;
+  inline bool inLattice(Vec3 x) const;
+  // The cells of the 2 x 2 x 2 lattice cells from (i, j, k) up, x fastest, into `cells`;
+  // false (and nothing written) unless all eight are this rank's.
+  inline bool blockAt(int i, int j, int k, int cells[8]) const;
 
   // Recognises a uniform box lattice; returns nullptr for any other mesh.
   static std::unique_ptr<StructuredGridLocator> detect(const PolyMesh& mesh);
@@ -112,6 +116,41 @@ class StructuredGridLocator final : public CellLocator {
   std::array<int, 3> piece_;
   std::vector<int> cellOfLattice_;      // over the piece
 };
+
+int StructuredGridLocator::cellAt(int i, int j, int k) const {
+  i -= offset_[0];
+  j -= offset_[1];
+  k -= offset_[2];
+  if (i < 0 || j < 0 || k < 0 || i >= piece_[0] || j >= piece_[1] || k >= piece_[2]) return -1;
+  return cellOfLattice_[i + piece_[0] * (j + piece_[1] * k)];
+}
+
+bool StructuredGridLocator::inLattice(Vec3 x) const {
+  const double c[3] = {x.x, x.y, x.z};
+  for (int a = 0; a < 3; ++a) {
+    const double f = (c[a] - origin_[a]) / spacing_[a];
+    if (!(f >= 0.0 && f < n_[a])) return false;  // also rejects NaN
+  }
+  return true;
+}
+
+bool StructuredGridLocator::blockAt(int i, int j, int k, int cells[8]) const {
+  i -= offset_[0];
+  j -= offset_[1];
+  k -= offset_[2];
+  if (i < 0 || j < 0 || k < 0 || i + 1 >= piece_[0] || j + 1 >= piece_[1] || k + 1 >= piece_[2]) return false;
+  const int row = piece_[0], layer = piece_[0] * piece_[1];
+  const int* t = cellOfLattice_.data() + i + row * (j + piece_[1] * k);
+  cells[0] = t[0];
+  cells[1] = t[1];
+  cells[2] = t[row];
+  cells[3] = t[row + 1];
+  cells[4] = t[layer];
+  cells[5] = t[layer + 1];
+  cells[6] = t[layer + row];
+  cells[7] = t[layer + row + 1];
+  return true;
+}
 
 class PolyMeshLocator final : public CellLocator {
  public:
