@@ -56,5 +56,5 @@ if plt is not None:
     ax.legend(h1 + h2, l1 + l2, fontsize=8, loc="upper left")
     ax.set_title(f"Exchange traffic per rank while grains are rained in and drained ({len(ranks)} ranks)")
     fig.tight_layout()
-    path = plotting.save(fig, os.path.join(plotting.IMG, "churn_traffic.png"), dpi=120)
+    path = plotting.save(fig, os.path.join(plotting.BENCH_RESULTS, "churn_traffic.png"), dpi=120)
     print(f"churn_traffic: {path}")

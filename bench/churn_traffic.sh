@@ -6,7 +6,7 @@
 # grain count: the traffic must follow the particles at the cuts and stay within the
 # protocol's bound for them (tests/integration/cloud_churn.sh asserts it at every step).
 #   bench/churn_traffic.sh [-np N] [--end T]   (defaults 4 ranks, the smoke run's 0.1 s)
-#   -> bench/results/churn_traffic.csv (one row per rank), docs/img/churn_traffic.png
+#   -> bench/results/churn_traffic.csv (one row per rank), bench/results/churn_traffic.png
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)

@@ -2,14 +2,14 @@
 # Cost per particle per coupling step of locate, void fraction, forces, exchange and the
 # adaptive interval's rates, 1k ... 100k particles; what particles outside the mesh, the
 # locator's hint and empty cells cost (bench/costs/coupling_costs.cpp, the adapter alone).
-#   bench/coupling_costs.sh [--quick]  -> bench/results/coupling_costs.csv, docs/img/coupling_costs.png
+#   bench/coupling_costs.sh [--quick]  -> bench/results/coupling_costs.csv, bench/results/coupling_costs.png
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 bash "$here/../tools/build.sh" > /dev/null
 csv=$here/results/coupling_costs.csv
 "$here/../build/bin/coupling_costs" "$@" > "$csv"
 column -s, -t "$csv"
-/usr/bin/python3 - "$csv" "$here/../docs/img/coupling_costs.png" "$here/../tools" <<'PY'
+/usr/bin/python3 - "$csv" "$here/results/coupling_costs.png" "$here/../tools" <<'PY'
 import csv, sys
 rows = list(csv.DictReader(open(sys.argv[1])))
 sys.path.insert(0, sys.argv[3])

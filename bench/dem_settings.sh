@@ -15,7 +15,7 @@
 # pair cut-off anyway).
 #   bench/dem_settings.sh [--cases LIST] [--variants LIST] [--repeat R] [--out DIR]
 #   (defaults: every case, every variant, R = 3, DIR = /tmp/soilcfd-dem-settings)
-#   -> bench/results/dem_settings.csv, docs/img/dem_settings.png
+#   -> bench/results/dem_settings.csv, bench/results/dem_settings.png
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -138,4 +138,4 @@ for scene in "${scene_list[@]}"; do
   done
   unset case_dir
 done
-$PYTHON "$here/dem_settings.py" "$csv_runs" "$here/results/dem_settings.csv" "$root/docs/img/dem_settings.png"
+$PYTHON "$here/dem_settings.py" "$csv_runs" "$here/results/dem_settings.csv" "$here/results/dem_settings.png"

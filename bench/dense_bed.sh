@@ -20,7 +20,7 @@
 # against the beads' buoyant weight per area, and the beads' mean height against time.
 #   bench/dense_bed.sh [--end T] [--pairs K] [--every N] [--out DIR]
 #     defaults: T = 0.3 s, K = 2, N = 30, DIR = bench/results/dense_bed
-#   -> DIR/runs.csv, DIR/summary.json, bench/results/dense_bed.csv, docs/img/dense_bed.png
+#   -> DIR/runs.csv, DIR/summary.json, bench/results/dense_bed.csv, bench/results/dense_bed.png
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)

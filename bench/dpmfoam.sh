@@ -8,7 +8,7 @@
 # Each against the analytical solution with its own drag law (the two laws differ by a few
 # percent at Re ~ 150). Wall time of each solver; terminal velocity and RMS velocity error
 # over the fall (until 1 cell above the bottom).
-#   bench/dpmfoam.sh   -> bench/results/dpmfoam.csv, docs/img/dpmfoam.png
+#   bench/dpmfoam.sh   -> bench/results/dpmfoam.csv, bench/results/dpmfoam.png
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -99,5 +99,5 @@ if plt is not None:
     ax.plot([t for t, _ in ana[::100]], [v for _, v in ana[::100]], "k--", lw=0.8, label="analytical, sphereDrag")
     ax.set_xlabel("t [s]"); ax.set_ylabel("v_z [m/s]"); ax.legend(fontsize=8)
     ax.set_title("one sphere settling in water: soilFoam and DPMFoam")
-    fig.tight_layout(); plotting.save(fig, os.path.join(plotting.IMG, "dpmfoam.png"), dpi=120)
+    fig.tight_layout(); plotting.save(fig, os.path.join(plotting.BENCH_RESULTS, "dpmfoam.png"), dpi=120)
 PY

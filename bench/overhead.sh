@@ -13,7 +13,7 @@
 # This machine's speed drifts by up to 2x over minutes (a shared virtual machine), so the
 # coupled and the DEM-only runs alternate, each R times, and the fastest of each counts.
 #   bench/overhead.sh [--end T] [--repeat R]   (defaults 0.02 s = 40 CFD steps, R = 3)
-#   -> bench/results/overhead.csv (one row per porosity and integrator)
+#   -> bench/results/overhead.csv (one row per porosity and integrator), bench/results/overhead.png
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)
@@ -79,3 +79,4 @@ PY
 done
 done
 mv "$partial" "$csvfile"
+$PYTHON "$here/overhead_plot.py" "$csvfile" "$here/results/overhead.png"

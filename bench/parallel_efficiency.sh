@@ -11,7 +11,7 @@
 # latency and bandwidth as stated assumptions.
 #   bench/parallel_efficiency.sh [--end T] [--repeat R]   (defaults 0.02 s = 40 couplings, 3)
 #   -> bench/results/parallel_efficiency.csv, bench/results/parallel_model.csv,
-#      docs/img/parallel_efficiency.png
+#      bench/results/parallel_efficiency.png
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/.." && pwd)

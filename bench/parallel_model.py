@@ -15,7 +15,7 @@ neighbour) and the coupling's own reductions (5 per coupling step: the neighbour
 the conservation check, the rates' two, the census'), each a tree of log2(P) latencies:
     t(P) = work + 26 m alpha + 6 b / beta + 5 ceil(log2 P) alpha
 with alpha = 2 us and beta = 10 GB/s (an InfiniBand cluster; assumptions, not measured).
-Writes RESULTS/parallel_efficiency.csv, RESULTS/parallel_model.csv, docs/img/parallel_efficiency.png.
+Writes RESULTS/parallel_efficiency.csv, RESULTS/parallel_model.csv, bench/results/parallel_efficiency.png.
 """
 import csv
 import math
@@ -105,7 +105,7 @@ def main():
     ax[1].set_xlabel("ranks (weak scaling; model)"); ax[1].set_ylabel("coupling's time per coupling step [ms]")
     ax[1].legend(fontsize=7)
     fig.tight_layout()
-    plotting.save(fig, os.path.join(plotting.IMG, "parallel_efficiency.png"), dpi=120)
+    plotting.save(fig, os.path.join(plotting.BENCH_RESULTS, "parallel_efficiency.png"), dpi=120)
 
 
 if __name__ == "__main__":

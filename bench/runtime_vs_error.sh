@@ -9,7 +9,7 @@
 #    Terzaghi (the pore-pressure deviation is kept in its own column);
 #  - both with adaptive coupling (--adaptive MIN,MAX) at the default knobs.
 # Each run is timed by soilFoam's own breakdown (the coupled run, without mesh generation).
-#   bench/runtime_vs_error.sh            -> bench/results/runtime_vs_error.csv, docs/img/runtime_vs_error.png
+#   bench/runtime_vs_error.sh            -> bench/results/runtime_vs_error.csv, bench/results/runtime_vs_error.png
 #   bench/runtime_vs_error.sh --quick    the fixed-interval and adaptive runs at default knobs only
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -79,4 +79,4 @@ if [ "$quick" = 0 ]; then
   consolidation 100 1.25 2.5e-6 divided yes
   consolidation 100 1.25 2.5e-6 hat no
 fi
-/usr/bin/python3 "$here/pareto.py" "$csv" "$here/../docs/img/runtime_vs_error.png"
+/usr/bin/python3 "$here/pareto.py" "$csv" "$here/results/runtime_vs_error.png"

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Numerical stability stress suite (issue 6): each scene pushed past what it resolves.
 
-    bench/stress.py            -> bench/results/stress.csv, docs/img/stress.png (the map)
+    bench/stress.py            -> bench/results/stress.csv, bench/results/stress.png (the map)
     bench/stress.py --only 'A|B'  runs whose "scenario: variant" starts with A or B (rows replaced)
 
 Smoke sizes (settling: 5 cm of water, 0.4 s; consolidation: 50 spheres, 0.2 s), about
@@ -33,7 +33,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 OUT = os.path.join(HERE, "results", "stress")
 CSV = os.path.join(HERE, "results", "stress.csv")
-PNG = os.path.join(plotting.IMG, "stress.png")   # the figure of the documentation
+PNG = os.path.join(plotting.BENCH_RESULTS, "stress.png")   # the figure of the documentation
 
 S = "settling"
 C = "consolidation"

@@ -8,13 +8,15 @@
 
 pyplot() selects matplotlib's Agg backend (files only: no display is needed, on a cluster
 node or in the test suite) before pyplot is imported. save() writes the figure and closes
-it. IMG is the folder the committed figures live in (docs/img/): scripts that make a
-figure for the documentation write it there, results of a user's run stay in its results
-folder."""
+it. IMG is the folder the committed figures of the cases live in (docs/img/): scripts
+that make a figure for the documentation write it there, results of a user's run stay in
+its results folder. BENCH_RESULTS (bench/results/) holds each bench's figure beside its
+CSV."""
 import os
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 IMG = os.path.join(ROOT, "docs", "img")
+BENCH_RESULTS = os.path.join(ROOT, "bench", "results")
 
 
 def pyplot():

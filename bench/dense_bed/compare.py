@@ -10,7 +10,7 @@ outlet being at 0, the air's hydrostatic part removed) against the beads' buoyan
 per area, averaged over the last 40 % of the run; the beads' mean height every 0.01 s.
 Between the codes: the wall-time ratio of each pair; the RMS differences of the pressure
 drop (over the whole run, per weight per area) and of the mean height. Writes OUT/runs.csv,
-OUT/summary.json, the CSV given (one row per run) and docs/img/dense_bed.png.
+OUT/summary.json, the CSV given (one row per run) and bench/results/dense_bed.png.
 """
 import csv
 import glob
@@ -215,7 +215,7 @@ def plot(runs, end, ratios):
         ax[2].set_title("DPMFoam / soilFoam: " + ", ".join(f"{x:.1f}" for x in ratios), fontsize=9)
     fig.suptitle(f"dense scene (OpenFOAM's Goldschmidt tutorial, {N} beads, {end} s)", fontsize=10)
     fig.tight_layout()
-    plotting.save(fig, os.path.join(plotting.IMG, "dense_bed.png"), dpi=120)
+    plotting.save(fig, os.path.join(plotting.BENCH_RESULTS, "dense_bed.png"), dpi=120)
 
 
 if __name__ == "__main__":
