@@ -77,6 +77,24 @@ need_word() {
     || die "$PROG: $1 '$2': expected $3 (letters, digits and _, starting with a letter)"
 }
 
+# need_registered OPTION VALUE TABLE KEYWORD: VALUE must be one of the values TABLE's
+# KEYWORD allows, as the adapter's registries list them (settings_doc --values); needs the
+# build (ensure_built).
+need_registered() {
+  local opt=$1 value=$2 table=$3 keyword=$4 allowed
+  allowed=$("$root/build/adapter/settings_doc" --values "$table" "$keyword") \
+    || die "$PROG: cannot list the values of $table's $keyword (build/adapter/settings_doc)"
+  grep -qx -- "$value" <<< "$allowed" && return 0
+  allowed=$(paste -sd, <<< "$allowed")
+  die "$PROG: $opt '$value': expected one of ${allowed//,/, } ($keyword in $table)"
+}
+
+# make_out OPTION DIR: makes the results folder DIR, or stops naming OPTION if it cannot.
+make_out() {
+  mkdir -p -- "$2" 2> /dev/null \
+    || die "$PROG: $1 '$2': cannot make this folder (a read-only place, no permission, or a file in its path); choose another $1"
+}
+
 # need_adaptive OPTION SPEC: MIN,MAX[,key=value...] with MIN <= MAX whole numbers >= 1 and
 # each value a number or a list of them, '(0.1 0.2)' (soilFoam checks the keywords).
 need_adaptive() {

@@ -1,6 +1,9 @@
 // Writes the manual's keyword tables anew from the declarations (settings.hpp):
 //   settings_doc README.md docs          rewrite the blocks in place (a folder: its *.md files)
 //   settings_doc --check README.md docs  exit 1 if they differ (what tests/adapter/SettingsTest does)
+//   settings_doc --values TABLE KEYWORD  the values a choice allows, one a line (the case
+//                                        scripts check their options with it, so that the
+//                                        names live in the registries only)
 // Each declared table must have exactly one block among the files given (--check fails
 // otherwise; a rewrite only warns, so that one page can be rewritten alone).
 #include <algorithm>
@@ -46,11 +49,29 @@ int countOf(const std::string& text, const std::string& what) {
 
 }  // namespace
 
+// The allowed values of TABLE's choice KEYWORD, one a line; 2 with a message if none.
+int printValues(const std::string& table, const std::string& keyword) {
+  const auto found = soilcfd::settingTables().find(table);
+  if (found == soilcfd::settingTables().end()) {
+    std::cerr << "settings_doc: no table '" << table << "'\n";
+    return 2;
+  }
+  const soilcfd::Setting* setting = found->second->find(keyword);
+  if (!setting || setting->kind != soilcfd::SettingKind::Choice || !setting->values) {
+    std::cerr << "settings_doc: " << table << " has no choice '" << keyword << "'\n";
+    return 2;
+  }
+  for (const auto& value : setting->values()) std::cout << value.first << "\n";
+  return 0;
+}
+
 int main(int argc, char** argv) {
+  if (argc == 4 && std::string(argv[1]) == "--values") return printValues(argv[2], argv[3]);
   const bool check = argc >= 2 && std::string(argv[1]) == "--check";
   std::vector<std::string> args(argv + 1 + (check ? 1 : 0), argv + argc);
   if (args.empty()) {
-    std::cerr << "usage: settings_doc [--check] FILE.md|FOLDER ...   (e.g. settings_doc README.md docs)\n";
+    std::cerr << "usage: settings_doc [--check] FILE.md|FOLDER ...   (e.g. settings_doc README.md docs)\n"
+                 "       settings_doc --values TABLE KEYWORD   (e.g. settings_doc --values constant/couplingProperties voidFraction)\n";
     return 2;
   }
   const std::vector<std::string> files = markdownFiles(args);

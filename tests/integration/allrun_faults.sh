@@ -82,6 +82,10 @@ MSG=("--variant 'moist'" "expected one of dry, dry-rolling, wet, wet-rolling, dr
 MSG=("--void-fraction 'centre; demScript x'" "expected a void-fraction model name"); fault sandpile_void_fraction_dictionary_injection sandpile --smoke --out "$o" --void-fraction "centre; demScript x"
 MSG=("--void-fraction 'centre; demScript x'" "expected a void-fraction model name (letters, digits and _")
 fault settling_void_fraction_dictionary_injection settling --smoke --out "$o" --void-fraction "centre; demScript x"
+MSG=("--void-fraction 'trilinaer'" "expected one of centre, divided, hat, overlap, smooth, trilinear (voidFraction in constant/couplingProperties)")
+fault cloud_void_fraction_not_registered cloud --smoke --out "$o" --void-fraction trilinaer
+MSG=("--void-fraction 'Hat'" "expected one of centre, divided"); fault consolidation_void_fraction_not_registered consolidation --smoke --out "$o" --void-fraction Hat
+MSG=("--out '/proc/soilcfd-no/such'" "cannot make this folder"); fault settling_out_cannot_be_made settling --smoke --out /proc/soilcfd-no/such
 MSG=("--adaptive '1000,10'" "1 <= MIN <= MAX"); fault settling_adaptive_min_above_max settling --smoke --out "$o" --adaptive 1000,10
 MSG=("--adaptive '10,1000,forceChange=0.05; minSteps 1'" "is not key=number")
 fault consolidation_adaptive_value_injection consolidation --smoke --out "$o" --adaptive "10,1000,forceChange=0.05; minSteps 1"

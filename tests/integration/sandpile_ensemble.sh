@@ -6,7 +6,8 @@
 # weight (2 %: the tank at rest); the coarse-grained stress field carries the load at half
 # the height (2 %); the table has both variants with their standard errors. Then the
 # resume: the same command again runs nothing; with one pile's summary removed (a pile
-# stopped mid-run) it runs that pile only. Bad options are refused before anything is made.
+# stopped mid-run) it runs that pile only. Bad options (a void fraction no registry has, a
+# collection where no study is) are refused before anything is made.
 # A pile not at rest (run without --check) is left out of the table, named.
 set -euo pipefail
 out=$1
@@ -22,6 +23,8 @@ echo "ok   refused: ensemble --smoke -> $err"
 bad "--variants 'dry,moist': expected dry, dry-rolling, wet or wet-rolling" --variants dry,moist
 bad "--seeds '0': expected a whole number >= 1" --seeds 0
 bad "--contacts 'linear': expected hooke, hertz or hooke,hertz" --contacts linear
+bad "--void-fraction 'trilinaer': expected one of centre, divided, hat, overlap, smooth, trilinear" --void-fraction trilinaer
+bad "holds no study (no ensemble.settings)" --collect
 args=(--smoke --variants dry,wet --seeds 2 --jobs 2 --check --out "$out/study")
 "$ens" "${args[@]}"
 /usr/bin/python3 - "$out/study" <<'PY'
