@@ -167,10 +167,13 @@ void FixCoupleSoil::collect_group_conflicts(int self)
   conflicts.clear();
   folded_groupbits = 0;
   int integrators = 0;
-  std::vector<const Fix *> folding, setting, before;
+  std::vector<const Fix *> folding, setting, before, integrating;
   for (int i = 0; i < modify->nfix; i++) {
     const Fix *other = modify->fix[i];
-    if (other->time_integrate) integrators |= other->groupbit;
+    if (other->time_integrate) {
+      integrators |= other->groupbit;
+      integrating.push_back(other);
+    }
     if (strcmp(other->style, "nve/sphere/soil") == 0) {
       folding.push_back(other);
       folded_groupbits |= other->groupbit;
@@ -183,7 +186,10 @@ void FixCoupleSoil::collect_group_conflicts(int self)
   for (const Fix *f : before)
     conflicts.push_back({f->groupbit, integrators,
                          named(f) + " is defined before this fix, so the fluid's force is added after it "
-                         "has set the forces and the grains it holds move; define it after the couple/soil fix"});
+                         "has set the forces and the grains it holds move; define it after the couple/soil fix" +
+                             (folding.empty() ? std::string() : std::string(
+                                 ", and hold no grain that nve/sphere/soil integrates (integrate those with "
+                                 "nve/sphere)"))});
   // nve/sphere/soil adds the drag of its grains after every post-force fix
   for (const Fix *f : setting)
     for (const Fix *fold : folding)
@@ -191,11 +197,18 @@ void FixCoupleSoil::collect_group_conflicts(int self)
                            named(f) + " sets the force of grains that " + named(fold) + " integrates, which "
                            "adds their drag after every post-force fix, so it is added to the force set: "
                            "integrate the grains it holds with nve/sphere"});
-  for (size_t a = 0; a < folding.size(); a++)
-    for (size_t b = a + 1; b < folding.size(); b++)
-      conflicts.push_back({folding[a]->groupbit, folding[b]->groupbit,
-                           named(folding[a]) + " and " + named(folding[b]) + " both integrate some grains, "
-                           "and each would add their drag again: give each grain one integrator"});
+  // A grain integrated twice moves twice per step (LIGGGHTS only warns, in its log), and with
+  // nve/sphere/soil it also gets its drag twice: any two integrators sharing grains are refused
+  for (size_t a = 0; a < integrating.size(); a++)
+    for (size_t b = a + 1; b < integrating.size(); b++) {
+      const bool bothFold = strcmp(integrating[a]->style, "nve/sphere/soil") == 0 &&
+                            strcmp(integrating[b]->style, "nve/sphere/soil") == 0;
+      conflicts.push_back({integrating[a]->groupbit, integrating[b]->groupbit,
+                           named(integrating[a]) + " and " + named(integrating[b]) + " both integrate some grains, "
+                           "which then move twice per step" +
+                               std::string(bothFold ? " and get their drag twice" : "") +
+                               ": give each grain one integrator"});
+    }
 }
 
 void FixCoupleSoil::check_group_conflicts()

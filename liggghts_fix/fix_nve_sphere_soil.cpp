@@ -4,9 +4,11 @@
 
 #include "fix_nve_sphere_soil.h"
 
+#include <cstdio>
 #include <cstring>
 #include <string>
 
+#include "comm.h"
 #include "domain.h"
 #include "error.h"
 #include "fix_couple_soil.h"
@@ -28,10 +30,14 @@ void FixNVESphereSoil::init()
   for (int i = 0; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, "couple/soil") == 0)
       couple = static_cast<FixCoupleSoil *>(modify->fix[i]);
-  if (!couple)
-    error->all(HERE, (std::string("fix ") + id + " nve/sphere/soil: folds the drag of a couple/soil fix into "
-                      "the integration, and none is defined before this run; define 'fix ID all couple/soil "
-                      "...' first, or integrate with nve/sphere").c_str());
+  if (!couple) {
+    const std::string msg = std::string("fix ") + id + " nve/sphere/soil: folds the drag of a couple/soil fix "
+                            "into the integration, and none is defined before this run; define 'fix ID all "
+                            "couple/soil ...' first, or integrate with nve/sphere";
+    // As couple/soil's own errors: during soilFoam's quiet runs the screen is not the terminal
+    if (comm->me == 0 && screen != stdout) fprintf(stderr, "ERROR: %s\n", msg.c_str());
+    error->all(HERE, msg.c_str());
+  }
 }
 
 // nve/sphere's second half-kick, the grains' drag and buoyancy added to their force first

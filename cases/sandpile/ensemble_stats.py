@@ -2,10 +2,12 @@
 """Sandpile ensemble: every pile's summary into one table, per contact law and variant, and
 the differences the seed paper's claims are about.
 
-    ensemble_stats.py OUT_DIR SUMMARY.json ...
+    ensemble_stats.py OUT_DIR SUMMARY.json ... [--failed PILE_DIR ...]
 
 Each SUMMARY is one pile's summary.json (analyze.py); a pile whose summary lists
-check_failures (not at rest or not in balance) is left out and named. Writes OUT_DIR/ensemble.csv (one row
+check_failures (not at rest or not in balance) is left out and named, and so is each
+PILE_DIR after --failed (a pile whose Allrun or --check failed: its summary's failures, or
+its log when it has no summary). Writes OUT_DIR/ensemble.csv (one row
 per pile), OUT_DIR/ensemble.json (per contact law and variant: n, mean, standard deviation
 and standard error of each measure; per comparison: the difference of the dip ratios, its
 standard error sqrt(se_a^2 + se_b^2), whether it is resolved (|difference| >= 2 standard
@@ -53,12 +55,26 @@ RESOLVE = 0.05   # the difference in dip ratio each comparison should resolve at
 MIN_PILES = 4
 
 
+def failed_pile(folder):
+    """(summary path, entry) of a pile whose Allrun failed: its folder is CONTACT/VARIANT_SEED."""
+    contact = os.path.basename(os.path.dirname(os.path.abspath(folder)))
+    variant, seed = os.path.basename(os.path.abspath(folder)).rsplit("_", 1)
+    summary = os.path.join(folder, variant, "summary.json")
+    entry = json.load(open(summary)) if os.path.isfile(summary) else {}
+    why = entry.get("check_failures") or [
+        "its Allrun failed" + ("" if entry else " before the analysis") + f" (log: {os.path.join(folder, 'log.allrun')})"]
+    return summary, {"contact": contact, "variant": variant, "seed": int(seed), "check_failures": why}
+
+
 def main():
-    out, paths = sys.argv[1], sys.argv[2:]
+    out, args = sys.argv[1], sys.argv[2:]
+    failed_dirs = args[args.index("--failed") + 1:] if "--failed" in args else []
+    paths = args[:args.index("--failed")] if "--failed" in args else args
     piles = [json.load(open(p)) for p in paths]
     # A pile that fails the checks (not at rest, not in balance: analyze.py's
     # check_failures) is no sample of a settled pile: left out, and said so
     failing = [(p, e) for p, e in zip(paths, piles) if e.get("check_failures")]
+    failing += [failed_pile(d) for d in failed_dirs]
     for p, e in failing:
         print(f"sandpile ensemble: left out {e['contact']} {e['variant']} seed {e['seed']} ({os.path.dirname(p)}): "
               + "; ".join(e["check_failures"]))

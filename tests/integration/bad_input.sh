@@ -79,7 +79,17 @@ expect_error folding_integrator_aveforce \
   "'fix even aveforce' sets the force of grains that 'fix integr nve/sphere/soil' integrates"
 expect_error folding_integrators_overlap \
   "sed -i -e 's/^fix integr all nve\/sphere$/group grain id 1\nfix integr all nve\/sphere\/soil\nfix integr2 grain nve\/sphere\/soil/' $script" \
-  "'fix integr nve/sphere/soil' and 'fix integr2 nve/sphere/soil' both integrate some grains" "give each grain one integrator"
+  "'fix integr nve/sphere/soil' and 'fix integr2 nve/sphere/soil' both integrate some grains" "get their drag twice" \
+  "give each grain one integrator"
+# A grain under two integrators moves twice per step: LIGGGHTS only warns in its log (which
+# soilFoam's quiet DEM does not show), and the settling came out 9 % slow; refused
+expect_error integrators_overlap \
+  "sed -i -e 's/^fix integr all nve\/sphere$/&\nfix integr2 all nve/' $script" \
+  "'fix integr nve/sphere' and 'fix integr2 nve' both integrate some grains, which then move twice per step" \
+  "give each grain one integrator"
+expect_error folding_integrator_overlaps_nve_sphere \
+  "sed -i -e 's/^fix integr all nve\/sphere$/fix integr all nve\/sphere\/soil\nfix integr2 all nve\/sphere/' $script" \
+  "'fix integr nve/sphere/soil' and 'fix integr2 nve/sphere' both integrate some grains"
 expect_error unknown_model \
   "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \

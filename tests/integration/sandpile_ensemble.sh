@@ -8,7 +8,8 @@
 # resume: the same command again runs nothing; with one pile's summary removed (a pile
 # stopped mid-run) it runs that pile only. Bad options (a void fraction no registry has, a
 # collection where no study is) are refused before anything is made.
-# A pile not at rest (run without --check) is left out of the table, named.
+# A pile not at rest (run without --check) is left out of the table, named, and so is a pile
+# whose Allrun failed.
 set -euo pipefail
 out=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -67,6 +68,15 @@ again=$("$ens" "${args[@]}")
 [[ "$again" == *"3 done, 1 to run"* && "$again" == *"wet seed 67867979: ok"* ]] \
   || { echo "FAIL after a pile lost its summary: '$again' (expected 3 done, 1 to run, and that pile run)"; exit 1; }
 echo "ok   a stopped pile is run again, the others kept: ${again%%$'\n'*}"
+# A pile that ran and failed (its --check, here its status set so) is named in the table as
+# left out when the study is collected, not silently missing from it.
+echo failed > "$out/study/hooke/dry_67867979/status"
+coll=$("$ens" --smoke --variants dry,wet --seeds 2 --out "$out/study" --collect 2>&1)
+grep -q "Left out, failing the pile checks: hooke dry seed 67867979" "$out/study/ensemble.md" \
+  && /usr/bin/python3 -c "import json, sys; e = json.load(open(sys.argv[1])); sys.exit(not (e['groups']['hooke']['dry']['dip_ratio']['n'] == 1 and [p['seed'] for p in e['left_out']] == [67867979]))" "$out/study/ensemble.json" \
+  || { echo "FAIL a failed pile is not named as left out: '$coll'"; exit 1; }
+echo "ok   a failed pile is named as left out: $(grep -o 'left out hooke dry seed 67867979.*' <<< "$coll")"
+echo ok > "$out/study/hooke/dry_67867979/status"
 # A pile that is not at rest is no sample: at gravity 0.5 the smoke pile is still forming
 # after its second of flow (its base force read 1.69 times its weight). Run without --check, the pile's Allrun passes, analyze.py warns and
 # lists the failure in its summary, and the table leaves the pile out, naming it.
