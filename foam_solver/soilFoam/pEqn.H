@@ -20,13 +20,14 @@ surfaceScalarField Dp("Dp", porosityf*(modelA ? porosityf : unityf)*fvc::interpo
 // U_b = q / n_b, lets in the superficial q: docs/user/boundary-conditions.md).
 constrainPressure(p, porosity, U, phiHbyA, Dp);
 
+const tmp<volScalarField> dndt(coupling.ddtPorosity(porosity));
 while (pimple.correctNonOrthogonal())
 {
     fvScalarMatrix pEqn
     (
         fvm::laplacian(Dp, p)
      ==
-        fvc::div(phiHbyA) + coupling.ddtPorosity(porosity)
+        fvc::div(phiHbyA) + dndt()
     );
 
     pEqn.setReference(pRefCell, pRefValue);
@@ -35,6 +36,10 @@ while (pimple.correctNonOrthogonal())
     if (pimple.finalNonOrthogonalIter())
     {
         phi = phiHbyA - pEqn.flux();
+        if (pimple.finalInnerIter())
+        {
+            checkBoundaryBalance(phi, dndt(), boundaryBalanceTolerance);
+        }
     }
 }
 

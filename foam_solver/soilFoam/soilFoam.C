@@ -31,6 +31,7 @@ Usage
 
 #include "fvCFD.H"
 #include "pimpleControl.H"
+#include "boundaryBalance.H"
 #include "caseChecks.H"
 #include "couplingFatal.H"
 #include "demCoupling.H"
@@ -61,8 +62,12 @@ int main(int argc, char *argv[])
     #include "createMesh.H"
 
     pimpleControl pimple(mesh);
+    // Continuity over the whole mesh after each pressure solve (boundaryBalance.H): a
+    // consistent case meets it to the solver's tolerance
+    const scalar boundaryBalanceTolerance = 1e-3;
 
     #include "createFields.H"
+    checkOverspecifiedPatches(U, p);
     coupling.setFirstTimeStep(runTime);
 
     Info<< "\nStarting time loop\n" << endl;

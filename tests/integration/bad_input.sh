@@ -90,6 +90,15 @@ expect_error integrators_overlap \
 expect_error folding_integrator_overlaps_nve_sphere \
   "sed -i -e 's/^fix integr all nve\/sphere$/fix integr all nve\/sphere\/soil\nfix integr2 all nve\/sphere/' $script" \
   "'fix integr nve/sphere/soil' and 'fix integr2 nve/sphere' both integrate some grains"
+# Boundary conditions the pressure equation cannot honour: fixed U and p on one patch (the
+# fixed velocity does not flow), and water let in where it cannot leave (the pressure
+# equation has no solution and the solver returns one that breaks continuity)
+expect_error overspecified_patch \
+  "sed -i 's/surface { type pressureInletOutletVelocity; value uniform (0 0 0); }/surface { type fixedValue; value uniform (0 0 0); }/' 0/U" \
+  "patch 'surface' fixes both the velocity (U fixedValue) and the pressure (p fixedValue)" "Fix one of them"
+expect_error water_without_way_out \
+  "sed -i 's/surface { type pressureInletOutletVelocity; value uniform (0 0 0); }/surface { type fixedValue; value uniform (0 0 -0.001); }/' 0/U && sed -i 's/surface { type fixedValue; value uniform 0; }/surface { type zeroGradient; }/' 0/p" \
+  "the pore water's volume does not balance" "Net outflow per patch: walls 0 surface -" "give the water a way out"
 expect_error unknown_model \
   "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \
