@@ -19,12 +19,22 @@ if (runTime.stopAt() == Time::stopAtControls::saEndTime)
     }
     if (!(end > runTime.value() + halfStep))
     {
+        const std::string start
+        (
+            runTime.timeName() + " (startFrom "
+          + runTime.controlDict().lookupOrDefault<word>("startFrom", "startTime") + ")"
+        );
         couplingFatal
         (
             "system/controlDict: endTime = " + soilcfd::formatNumber(end)
-          + " is not after the start time " + runTime.timeName() + " (startFrom "
-          + runTime.controlDict().lookupOrDefault<word>("startFrom", "startTime")
-          + "): nothing would be computed. Set endTime later than " + runTime.timeName()
+          + (
+                end > runTime.value()
+              ? " is less than half a CFD step (deltaT " + soilcfd::formatNumber(runTime.deltaTValue())
+                + ") after the start time " + start + ": nothing would be computed. Set endTime"
+                  " to at least " + soilcfd::formatNumber(runTime.value() + runTime.deltaTValue())
+              : " is not after the start time " + start + ": nothing would be computed. Set"
+                " endTime later than " + runTime.timeName()
+            )
         );
     }
 }

@@ -126,6 +126,8 @@ expect_error delta_t_negative "$(set_cd deltaT -1e-3)" "system/controlDict: delt
 expect_error delta_t_inf "$(set_cd deltaT inf)" "system/controlDict: deltaT = inf is not allowed" "$positive"
 expect_error end_before_start "$(set_cd endTime -1)" \
   "system/controlDict: endTime = -1 is not after the start time 0" "Set endTime later than 0"
+expect_error end_within_half_a_step "$(set_cd endTime 1e-4)" \
+  "system/controlDict: endTime = 0.0001 is less than half a CFD step" "Set endTime to at least"
 expect_error end_time_nan "$(set_cd endTime nan)" "system/controlDict: endTime = nan is not allowed" "finite number"
 expect_error write_interval_twice "echo 'writeInterval 0.2;' >> $cd_" \
   "system/controlDict: keyword 'writeInterval' is given twice" "Keep one"
