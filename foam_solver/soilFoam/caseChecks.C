@@ -276,4 +276,35 @@ void Foam::caseChecks::checkTransportProperties(const dictionary& dict)
 }
 
 
+Foam::dimensionedScalar Foam::caseChecks::readProperty
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const std::string& unit
+)
+{
+    const bool throwing = FatalIOError.throwExceptions(true);
+    try
+    {
+        dimensionedScalar value(key, dims, dict);
+        FatalIOError.throwExceptions(throwing);
+        return value;
+    }
+    catch (const Foam::error&)
+    {
+        FatalIOError.throwExceptions(throwing);
+    }
+    OStringStream expected;
+    expected << dims;
+    couplingFatal
+    (
+        "constant/transportProperties: " + key + " = '" + written(dict.lookup(key))
+      + "': its dimensions must be " + expected.str() + " (" + unit + "), or none (a bare"
+        " number is read in " + unit + ")"
+    );
+    return dimensionedScalar(key, dims, 0);  // not reached
+}
+
+
 // ************************************************************************* //

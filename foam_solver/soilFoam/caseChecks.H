@@ -19,7 +19,9 @@ SourceFiles
 #define caseChecks_H
 
 #include "dictionary.H"
+#include "dimensionedScalar.H"
 #include "fileName.H"
+#include "volFields.H"
 
 #include <string>
 
@@ -75,8 +77,55 @@ void checkControlDict(const fileName& caseDir);
 //- constant/transportProperties: nu and rho finite and > 0
 void checkTransportProperties(const dictionary& dict);
 
+//- Entry `key` of constant/transportProperties as a dimensionedScalar of
+//  `dims`: dimensions written in the file that differ stop the run with one
+//  message (OpenFOAM's own aborts with a stack trace)
+dimensionedScalar readProperty
+(
+    const dictionary& dict,
+    const word& key,
+    const dimensionSet& dims,
+    const std::string& unit
+);
+
+//- The dimensions 0/<field> declares must be `dims` (`meaning`: its unit and
+//  what it is), or the run stops naming the file
+template<class FieldType>
+void checkFieldDimensions
+(
+    const FieldType& field,
+    const dimensionSet& dims,
+    const std::string& meaning
+);
+
 } // End namespace caseChecks
 } // End namespace Foam
+
+#include "couplingFatal.H"
+#include "OStringStream.H"
+
+template<class FieldType>
+void Foam::caseChecks::checkFieldDimensions
+(
+    const FieldType& field,
+    const dimensionSet& dims,
+    const std::string& meaning
+)
+{
+    if (field.dimensions() == dims)
+    {
+        return;
+    }
+    OStringStream given, expected;
+    given << field.dimensions();
+    expected << dims;
+    couplingFatal
+    (
+        field.time().timeName() + "/" + field.name() + ": dimensions " + given.str()
+      + " are not allowed; they must be " + expected.str() + " (" + meaning
+      + "; docs/user/boundary-conditions.md)"
+    );
+}
 
 #endif
 

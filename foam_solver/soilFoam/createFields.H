@@ -26,8 +26,8 @@ catch (const soilcfd::ConfigError& e)
 {
     couplingFatal(e.what());
 }
-const dimensionedScalar nu("nu", dimViscosity, transportProperties);
-const dimensionedScalar rho("rho", dimDensity, transportProperties);
+const dimensionedScalar nu(caseChecks::readProperty(transportProperties, "nu", dimViscosity, "m^2/s"));
+const dimensionedScalar rho(caseChecks::readProperty(transportProperties, "rho", dimDensity, "kg/m^3"));
 
 // Before the fields: a resumed run checks its restart point first. A kill while the fields
 // were written leaves them cut short and no restart point; the message then says which
@@ -53,6 +53,11 @@ volVectorField U
     IOobject("U", runTime.timeName(), mesh, IOobject::MUST_READ, IOobject::AUTO_WRITE),
     mesh
 );
+
+// Dimensions written in the files that the equations would only trip over later, with a
+// stack trace and no file named
+caseChecks::checkFieldDimensions(p, dimPressure/dimDensity, "m^2/s^2: p is the kinematic excess pore pressure p'/rho");
+caseChecks::checkFieldDimensions(U, dimVelocity, "m/s: U is the interstitial velocity");
 
 // Porosity n: written for ParaView, computed from the particles (never read).
 volScalarField porosity

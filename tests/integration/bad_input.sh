@@ -99,6 +99,13 @@ expect_error overspecified_patch \
 expect_error water_without_way_out \
   "sed -i 's/surface { type pressureInletOutletVelocity; value uniform (0 0 0); }/surface { type fixedValue; value uniform (0 0 -0.001); }/' 0/U && sed -i 's/surface { type fixedValue; value uniform 0; }/surface { type zeroGradient; }/' 0/p" \
   "the pore water's volume does not balance" "Net outflow per patch: walls 0 surface -" "give the water a way out"
+# Dimensions written in the files: OpenFOAM alone aborts with a stack trace, naming no file
+expect_error viscosity_with_dynamic_dimensions \
+  "sed -i 's/^nu      1e-06;/nu      [1 -1 -1 0 0 0 0] 1e-03;/' constant/transportProperties" \
+  "constant/transportProperties: nu = '[ 1 -1 -1 0 0 0 0 ] 0.001': its dimensions must be [0 2 -1 0 0 0 0] (m^2/s)"
+expect_error pressure_in_pascal \
+  "sed -i 's/^dimensions      \[0 2 -2 0 0 0 0\];/dimensions      [1 -1 -2 0 0 0 0];/' 0/p" \
+  "0/p: dimensions [1 -1 -2 0 0 0 0] are not allowed; they must be [0 2 -2 0 0 0 0]" "kinematic excess pore pressure"
 expect_error unknown_model \
   "sed -i 's/model \${model}/model C/' $script" "model: unknown value 'C'" "allowed: A" "B ("
 expect_error unknown_drag \
