@@ -9,6 +9,8 @@
 
 #include "soilcfd/errors.hpp"
 
+#include <regex>
+
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
 
 namespace
@@ -152,13 +154,16 @@ void Foam::caseChecks::checkNoDuplicates
 )
 {
     {
-        // A keyword set again after an #include is OpenFOAM's way to override it
+        // A keyword set again after an #include, or after a dictionary copied in with
+        // `$name;` (`top { $bottom; name top; }`), is OpenFOAM's way to override it
         IFstream text(file);
         std::string line;
+        const std::regex copied("(^|[{;[:space:]])\\$[A-Za-z_][A-Za-z0-9_.:/]*[[:space:]]*;");
         while (text.good())
         {
             text.getLine(line);
             if (line.find("#include") != std::string::npos) return;
+            if (std::regex_search(line, copied)) return;
         }
     }
     IFstream is(file);

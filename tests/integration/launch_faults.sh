@@ -246,6 +246,10 @@ expect_warning mesh_in_millimetres "$(set_cd endTime 0.01) && sed -i 's/^FoamFil
 # A demVariables name the script never uses (a typo of rho_p): the script's own value stays
 expect_warning dem_variable_unused "$(set_cd endTime 0.01) && sed -i 's/^demVariables .*/demVariables { rhop 5000; }/' constant/couplingProperties" \
   "demVariables: 'rhop' is not used by ../DEM/in.settling"
+# A dictionary copied in with $name and a keyword of it set again (OpenFOAM's override, as in
+# measuring.md's function objects) is no keyword given twice: the run goes on
+expect_warning dictionary_copied_and_overridden "$(set_cd endTime 0.01) && printf 'sampleBase { a 1; b 2; }\nsampleTop { \$sampleBase; b 3; }\n' >> $cd_" \
+  "End"
 # -case naming a case elsewhere: the script's relative paths would be read from here
 prepare case_elsewhere "true"
 if msg=$(cd "$out" && "$SOILFOAM" -case "$out/case_elsewhere/CFD" 2>&1); then fail case_elsewhere "exit 0"
