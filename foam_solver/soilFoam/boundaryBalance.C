@@ -17,12 +17,14 @@ void Foam::checkBoundaryBalance
 {
     const fvMesh& mesh = phi.mesh();
     scalar in = 0, out = 0;
-    scalarList patchNet(mesh.boundary().size(), scalar(0));
-    forAll(phi.boundaryField(), patchi)
+    // The patches every rank has (its processor patches come after them, their number its own)
+    const label nPatches = mesh.boundaryMesh().nNonProcessor();
+    scalarList patchNet(nPatches, scalar(0));
+    for (label patchi = 0; patchi < nPatches; ++patchi)
     {
         if (phi.boundaryField()[patchi].coupled())
         {
-            continue;  // processor and cyclic faces are inside the domain
+            continue;  // cyclic faces are inside the domain
         }
         for (const scalar f : phi.boundaryField()[patchi])
         {
@@ -34,13 +36,22 @@ void Foam::checkBoundaryBalance
     const scalar grainsMove = gSum(mag(ddtPorosity.primitiveField())*mesh.V().field());
     reduce(in, sumOp<scalar>());
     reduce(out, sumOp<scalar>());
-    Pstream::listCombineGather(patchNet, plusEqOp<scalar>());
-    const scalar scale = max(max(in, out), grainsMove);
+    // The flow through a cross-section of the mesh (the internal faces' |flux| over the
+    // cube root of the cell count) also sets the scale: where the boundary's flux is only
+    // round-off (a closed tank, 1e-17 m^3/s) its imbalance is no fault
+    const scalar crossSection =
+        gSum(mag(phi.primitiveField()))/cbrt(scalar(returnReduce(mesh.nCells(), sumOp<label>())));
+    const scalar scale = max(max(max(in, out), grainsMove), crossSection);
     const scalar imbalance = mag(out - in - freed);
-    if (!(imbalance > tolerance*scale))
+    // Below a 1e-10 of the mesh's volume per step the sums are round-off (the first step of
+    // a tank at rest: 1e-19 m^3/s), whatever their ratio
+    const scalar roundOff = 1e-10*gSum(mesh.V().field())/mesh.time().deltaTValue();
+    if (!(imbalance > max(tolerance*scale, roundOff)))
     {
-        return;  // also when nothing flows (scale 0)
+        return;  // also when nothing flows
     }
+    // Every rank is here (the sums are global): the patches' nets for the message
+    Pstream::listCombineGather(patchNet, plusEqOp<scalar>());
     std::ostringstream msg;
     msg.precision(4);
     msg << "the pore water's volume does not balance at t = " << mesh.time().timeName()

@@ -28,8 +28,10 @@ namespace Foam
 {
 
 //- Stops the run (couplingFatal) if the boundary's net flux and the grains'
-//  dn/dt differ by more than `tolerance` of the larger of the flux in and
-//  out and the volume the grains free or take.
+//  dn/dt differ by more than `tolerance` of the largest of the flux in and
+//  out, the volume the grains free or take, and the flow through a
+//  cross-section of the mesh (and by more than 1e-10 of the mesh's volume per
+//  time step: round-off).
 void checkBoundaryBalance
 (
     const surfaceScalarField& phi,
