@@ -95,6 +95,20 @@ void Foam::demCoupling::setFirstTimeStep(Time& runTime) const
     if (interval_->adaptive())
     {
         runTime.setDeltaT(interval_->nextSteps()*dem_->timestep(), false);
+        return;
+    }
+    // At a fixed step the run ends within half a step of endTime: one that falls between
+    // two steps ends before it, without the write a user would expect there
+    const scalar dt = runTime.deltaTValue();
+    const scalar steps = (runTime.endTime().value() - runTime.value())/dt;
+    if (steps > 0.5 && mag(steps - std::round(steps)) > 1e-6*steps)
+    {
+        Info<< nl << "Warning: system/controlDict: endTime " << runTime.endTime().value()
+            << " is " << steps << " CFD steps (deltaT " << dt << ") after the start time "
+            << runTime.timeName() << ", not a whole number: the run ends at t = "
+            << runTime.value() + std::ceil(steps - 0.5 - 1e-9)*dt
+            << ", and nothing is written at endTime. Set endTime to a whole number of steps"
+               " after the start" << nl << endl;
     }
 }
 

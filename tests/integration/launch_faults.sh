@@ -246,6 +246,9 @@ expect_warning mesh_in_millimetres "$(set_cd endTime 0.01) && sed -i 's/^FoamFil
 # A demVariables name the script never uses (a typo of rho_p): the script's own value stays
 expect_warning dem_variable_unused "$(set_cd endTime 0.01) && sed -i 's/^demVariables .*/demVariables { rhop 5000; }/' constant/couplingProperties" \
   "demVariables: 'rhop' is not used by ../DEM/in.settling"
+# An endTime between two fixed CFD steps: the run ends before it, without a write there (said)
+expect_warning end_time_between_steps "$(set_cd endTime 0.0105)" \
+  "system/controlDict: endTime 0.0105 is 10.5 CFD steps (deltaT 0.001) after the start time 0, not a whole number: the run ends at t = 0.01"
 # A dictionary copied in with $name and a keyword of it set again (OpenFOAM's override, as in
 # measuring.md's function objects) is no keyword given twice: the run goes on
 expect_warning dictionary_copied_and_overridden "$(set_cd endTime 0.01) && printf 'sampleBase { a 1; b 2; }\nsampleTop { \$sampleBase; b 3; }\n' >> $cd_" \
