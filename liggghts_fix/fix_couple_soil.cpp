@@ -100,14 +100,18 @@ int FixCoupleSoil::setmask()
 
 /* ---------------------------------------------------------------------- */
 
+void LAMMPS_NS::error_all_shown(LAMMPS *lmp, const char *file, int line, const std::string &msg)
+{
+  // error->all prints to LIGGGHTS' screen and log only
+  if (lmp->comm->me == 0 && lmp->screen != stdout) fprintf(stderr, "ERROR: %s\n", msg.c_str());
+  lmp->error->all(file, line, msg.c_str());
+}
+
 void FixCoupleSoil::fail(const std::string &msg)
 {
   // Messages from the adapter already start with the command they were given.
   const std::string full = msg.compare(0, command_.size(), command_) == 0 ? msg : command_ + ": " + msg;
-  // error->all prints to LIGGGHTS' screen and log; during soilFoam's quiet runs the screen
-  // is not the terminal, so the message goes to stderr too.
-  if (comm->me == 0 && screen != stdout) fprintf(stderr, "ERROR: %s\n", full.c_str());
-  error->all(HERE, full.c_str());
+  error_all_shown(lmp, HERE, full);
   // Error::all stops the run on every rank (MPI_Finalize, exit) but is not declared
   // [[noreturn]]. Should a LIGGGHTS build return from it, the fix must not go on half made:
   // the error goes up as the coupling's own (soilFoam reports a ConfigError and stops).

@@ -33,6 +33,10 @@ FixStyle(couple/soil,FixCoupleSoil)
 
 namespace LAMMPS_NS {
 
+// error->all with `msg`, which also goes to stderr (rank 0) where LIGGGHTS' screen is not
+// the terminal, as in soilFoam's quiet runs: how the coupling's fixes stop a run
+void error_all_shown(LAMMPS *lmp, const char *file, int line, const std::string &msg);
+
 class FixCoupleSoil : public Fix {
  public:
   FixCoupleSoil(class LAMMPS *, int, char **);

@@ -4,13 +4,10 @@
 
 #include "fix_nve_sphere_soil.h"
 
-#include <cstdio>
 #include <cstring>
 #include <string>
 
-#include "comm.h"
 #include "domain.h"
-#include "error.h"
 #include "fix_couple_soil.h"
 #include "modify.h"
 
@@ -30,14 +27,10 @@ void FixNVESphereSoil::init()
   for (int i = 0; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, "couple/soil") == 0)
       couple = static_cast<FixCoupleSoil *>(modify->fix[i]);
-  if (!couple) {
-    const std::string msg = std::string("fix ") + id + " nve/sphere/soil: folds the drag of a couple/soil fix "
-                            "into the integration, and none is defined before this run; define 'fix ID all "
-                            "couple/soil ...' first, or integrate with nve/sphere";
-    // As couple/soil's own errors: during soilFoam's quiet runs the screen is not the terminal
-    if (comm->me == 0 && screen != stdout) fprintf(stderr, "ERROR: %s\n", msg.c_str());
-    error->all(HERE, msg.c_str());
-  }
+  if (!couple)
+    error_all_shown(lmp, HERE, std::string("fix ") + id + " nve/sphere/soil: folds the drag of a couple/soil fix "
+                    "into the integration, and none is defined before this run; define 'fix ID all couple/soil "
+                    "...' first, or integrate with nve/sphere");
 }
 
 // nve/sphere's second half-kick, the grains' drag and buoyancy added to their force first

@@ -68,8 +68,8 @@ def failed_pile(folder):
 
 def main():
     out, args = sys.argv[1], sys.argv[2:]
-    failed_dirs = args[args.index("--failed") + 1:] if "--failed" in args else []
-    paths = args[:args.index("--failed")] if "--failed" in args else args
+    cut = args.index("--failed") if "--failed" in args else len(args)
+    paths, failed_dirs = args[:cut], args[cut + 1:]
     piles = [json.load(open(p)) for p in paths]
     # A pile that fails the checks (not at rest, not in balance: analyze.py's
     # check_failures) is no sample of a settled pile: left out, and said so

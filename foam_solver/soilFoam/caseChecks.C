@@ -308,7 +308,6 @@ Foam::dimensionedScalar Foam::caseChecks::readProperty
       + "': its dimensions must be " + expected.str() + " (" + unit + "), or none (a bare"
         " number is read in " + unit + ")"
     );
-    return dimensionedScalar(key, dims, 0);  // not reached
 }
 
 

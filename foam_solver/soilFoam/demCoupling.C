@@ -95,10 +95,19 @@ void Foam::demCoupling::setFirstTimeStep(Time& runTime) const
     if (interval_->adaptive())
     {
         runTime.setDeltaT(interval_->nextSteps()*dem_->timestep(), false);
+    }
+}
+
+
+void Foam::demCoupling::warnEndBetweenSteps(const Time& runTime) const
+{
+    // At a fixed step the run ends within half a step of endTime: one that falls between
+    // two steps ends before it, without the write a user would expect there (with adaptive
+    // coupling the steps are its own)
+    if (interval_->adaptive())
+    {
         return;
     }
-    // At a fixed step the run ends within half a step of endTime: one that falls between
-    // two steps ends before it, without the write a user would expect there
     const scalar dt = runTime.deltaTValue();
     const scalar steps = (runTime.endTime().value() - runTime.value())/dt;
     if (steps > 0.5 && mag(steps - std::round(steps)) > 1e-6*steps)
