@@ -246,6 +246,37 @@ void CouplingMap::checkConservation() {
                              " m^3: a particle was lost or counted twice");
 }
 
+FineCellGrains CouplingMap::fineCells(const double* cellSize, double minDiameters) const {
+  FineCellGrains fine;
+  for (const Item& it : items_) {
+    if (!it.centre || it.scale <= 0.0 || it.centreCell < 0) continue;
+    const double length = model_.averagingLength(cellSize[it.centreCell]);
+    const double ratio = length / (2.0 * it.radius);
+    if (ratio < minDiameters) ++fine.count;
+    if (ratio < fine.worstRatio) {
+      fine.worstRatio = ratio;
+      fine.worstAt = it.x;
+      fine.worstDiameter = 2.0 * it.radius;
+      fine.worstLength = length;
+    }
+  }
+  if (size_ > 1) {
+    MPI_Allreduce(MPI_IN_PLACE, &fine.count, 1, MPI_LONG_LONG, MPI_SUM, comm_);
+    struct RatioOnRank {
+      double ratio;
+      int rank;
+    } mine{fine.worstRatio, rank_}, worst;
+    MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_);
+    double row[5] = {fine.worstAt.x, fine.worstAt.y, fine.worstAt.z, fine.worstDiameter, fine.worstLength};
+    MPI_Bcast(row, 5, MPI_DOUBLE, worst.rank, comm_);
+    fine.worstRatio = worst.ratio;
+    fine.worstAt = {row[0], row[1], row[2]};
+    fine.worstDiameter = row[3];
+    fine.worstLength = row[4];
+  }
+  return fine;
+}
+
 void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells, Timers& timers) {
   {
     Timers::Scope t(timers, Phase::Exchange);

@@ -64,6 +64,8 @@ class Smooth final : public VoidFractionModel {
   }
 
   double reach(double, const CellLocator&) const override { return radius_; }
+  // the kernel's integral, 32 pi R^3 / 105, is about R^3
+  double averagingLength(double cellSize) const override { return std::max(cellSize, radius_); }
 
  private:
   double weight(double d2) const {

@@ -139,6 +139,12 @@ public:
         {
             return inFluid_;
         }
+
+        //- Cube root of each cell's volume [m]
+        const scalarField& cellSize() const
+        {
+            return cellSize_;
+        }
 };
 
 } // End namespace Foam

@@ -84,6 +84,7 @@ void Foam::demCoupling::initialise(volScalarField& n, const volScalarField& p)
         dem_->prepare();
     }
     exchange_->mapToCells(n, nullptr, nullptr);
+    watchFineCells();
     // The adaptive interval's pressure change compares with the field of the step before:
     // at a restart that is the field read, as the uninterrupted run had it.
     exchange_->rememberPressure(p);
@@ -142,6 +143,7 @@ void Foam::demCoupling::evolve
         }
     }
     exchange_->mapToCells(n, &F, &K);
+    watchFineCells();
     report_->subCycled(steps);
     exchange_->reportClamped();
 }

@@ -80,6 +80,12 @@ class demCoupling
         //- The grains outside the mesh were reported (at the first sampleFluid)
         bool checkedCover_ = false;
 
+        //- Grains in too fine cells were warned of (watchFineCells)
+        bool warnedFineCells_ = false;
+
+        //- The mesh is one cell across in two directions (a 1D column)
+        bool oneCellAcross_ = false;
+
         soilcfd::Timers timers_;
         demRestartPoints restart_;
         std::unique_ptr<soilcfd::DemEngine> dem_;
@@ -124,6 +130,15 @@ class demCoupling
 
         //- A mesh 100 times larger or smaller than the DEM box: warned
         void reportScaleMismatch() const;
+
+        //- Grains in cells of less than two diameters (the porosity cannot
+        //  average them): warned once, when the first such grain is in the
+        //  fluid, with their count and the finest (checked at every mapping
+        //  until then: grains may rain in later)
+        void watchFineCells();
+
+        //- Every cell spans the whole mesh in two directions (over all ranks)
+        bool oneCellAcross() const;
 
         //- Grains that no cell holds at the start: a warning with their count, the
         //  first one and the mesh's bounds (grains in air above the water are normal)

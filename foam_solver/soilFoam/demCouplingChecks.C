@@ -113,6 +113,68 @@ void Foam::demCoupling::reportGrainsOutside
 }
 
 
+// The drag closures take the porosity of the grain's cell, an average over that cell (or
+// the model's kernel). A cell of under two diameters holds only a few grains, so its
+// porosity jumps as each enters or leaves, and the closures, steep in n, turn that scatter
+// into a bias: on a graded mesh of 1-3.6 d a frozen packing's pressure drop came out 55 %
+// high, with cells of 2.5-5 d 3-7 % low (docs/user/limits.md). Nothing else notices it.
+// A mesh one cell across in two directions is a 1D model (the consolidation column, one
+// sphere wide): its porosity is the tube's by design, and its cells may be a sphere across.
+void Foam::demCoupling::watchFineCells()
+{
+    if (warnedFineCells_ || oneCellAcross_) return;
+    const double minDiameters = 2.0;
+    const soilcfd::FineCellGrains fine =
+        map_->fineCells(exchange_->cellSize().cdata(), minDiameters);
+    if (fine.count == 0) return;
+    warnedFineCells_ = true;
+    char line[640];
+    std::snprintf
+    (
+        line, sizeof line,
+        "at t = %g s, %lld of %lld grains in the fluid lie in cells smaller than %g of their"
+        " diameters (the finest: a grain of %g m at (%g, %g, %g) m whose cell averages over %g m,"
+        " %.2f diameters; voidFraction %s). The drag takes the porosity of the grain's"
+        " cell, and a cell this small holds too few grains for it to be an average:"
+        " with cells of 1-3.6 diameters a packing's pressure drop came out 55 %% too"
+        " high (docs/user/limits.md). Coarsen the mesh where the grains are (the seed"
+        " paper's cells are 5-10 diameters; voidFraction smooth averages over"
+        " smoothRadius instead of the cell)",
+        mesh_.time().value(), fine.count, (long long)exchange_->particlesInFluid(), minDiameters,
+        fine.worstDiameter, fine.worstAt.x, fine.worstAt.y, fine.worstAt.z,
+        fine.worstLength, fine.worstRatio, settings_.text("voidFraction").c_str()
+    );
+    Info<< nl << "Warning: " << line << nl << endl;
+}
+
+
+bool Foam::demCoupling::oneCellAcross() const
+{
+    const boundBox& whole = mesh_.bounds();
+    const pointField& points = mesh_.points();
+    const labelListList& cellPoints = mesh_.cellPoints();
+    bool spans[3] = {true, true, true};   // every cell spans the whole mesh along the axis
+    forAll(cellPoints, c)
+    {
+        const boundBox bb(points, cellPoints[c], false);
+        for (direction k = 0; k < 3; ++k)
+        {
+            const scalar tol = 1e-6*whole.span()[k];
+            if (bb.min()[k] > whole.min()[k] + tol || bb.max()[k] < whole.max()[k] - tol)
+            {
+                spans[k] = false;
+            }
+        }
+    }
+    label axes = 0;
+    for (direction k = 0; k < 3; ++k)
+    {
+        axes += returnReduce(spans[k], andOp<bool>()) ? 1 : 0;
+    }
+    return axes >= 2;
+}
+
+
 // A mesh in millimetres beside a DEM in metres (blockMeshDict's scale forgotten) still
 // holds the grains, so nothing else would notice: an extent a hundred times the DEM box's,
 // or a hundredth of it, is said.

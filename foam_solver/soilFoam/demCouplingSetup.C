@@ -265,6 +265,7 @@ void Foam::demCoupling::setUpMapping()
         );
     }
     map_.reset(new soilcfd::CouplingMap(*locator_, *voidFraction_, MPI_COMM_WORLD));
+    oneCellAcross_ = oneCellAcross();
     exchange_.reset
     (
         new couplingExchange

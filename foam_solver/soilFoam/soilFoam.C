@@ -72,6 +72,7 @@ int main(int argc, char *argv[])
     coupling.warnEndBetweenSteps(runTime);
 
     Info<< "\nStarting time loop\n" << endl;
+    progress.begin();
 
     while (runTime.run())
     {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <random>
+#include <string>
 
 #include "map_particles.hpp"
 #include "mesh_fixtures.hpp"
@@ -216,6 +217,44 @@ TEST(CouplingMap, MomentumGivenToCellsEqualsMeanDragOnParticlesAndFluidIsSampled
     EXPECT_EQ(s2[FluidRecord::Cell], c + 1);
     EXPECT_EQ(s2[FluidRecord::Uz], 2.0 * c);
     EXPECT_EQ(s2[FluidRecord::Porosity], por[c]);
+  }
+}
+
+// The grains in cells too small to average them: counted against each cell's own size (or a
+// kernel's radius where larger), the finest named; a grain outside the mesh is no grain in
+// the fluid.
+TEST(CouplingMap, FineCellsCountsGrainsBelowTheLimitAndNamesTheFinest) {
+  test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 4, 4, 4};
+  const PolyMesh mesh = test::hexMesh(s);
+  auto loc = makeLocator(mesh, "auto", "t");
+  std::vector<double> x = {0.5, 0.5, 0.5,  2.5, 2.5, 2.5,  3.5, 3.5, 3.5,  9.0, 9.0, 9.0};
+  std::vector<double> r = {0.2, 0.3, 0.2, 0.01};
+  const int n = 4;
+  std::vector<double> v(3 * n, 0.0), drag(DragRecord::size * n, 0.0), fluid(FluidRecord::size * n, 0.0);
+  LocalParticles p;
+  p.count = n; p.x = x.data(); p.v = v.data(); p.radius = r.data(); p.drag = drag.data();
+  p.fluid = fluid.data(); p.stepsAccumulated = 1;
+  std::vector<double> size(mesh.nCells(), 1.0);
+  size[loc->locate({3.5, 3.5, 3.5}, -1)] = 0.5;  // the third grain's cell
+  for (const char* model : {"centre", "smooth"}) {
+    auto vf = VoidFractionRegistry::instance().create(model, "t", test::voidFractionSettings(model, "3"));
+    CouplingMap map(*loc, *vf, MPI_COMM_SELF);
+    CellExchange cells;
+    cells.reset(mesh.nCells());
+    Timers timers;
+    map.mapParticles(p, cells, timers);
+    const FineCellGrains fine = map.fineCells(size.data(), 2.0);
+    if (std::string(model) == "centre") {  // lengths / diameters 2.5, 1.67, 1.25
+      EXPECT_EQ(fine.count, 2);
+      EXPECT_DOUBLE_EQ(fine.worstRatio, 1.25);
+      EXPECT_DOUBLE_EQ(fine.worstAt.z, 3.5);
+      EXPECT_DOUBLE_EQ(fine.worstDiameter, 0.4);
+      EXPECT_DOUBLE_EQ(fine.worstLength, 0.5);
+    } else {  // smooth averages over its radius of 3: 7.5, 5, 7.5
+      EXPECT_EQ(fine.count, 0);
+      EXPECT_DOUBLE_EQ(fine.worstRatio, 5.0);
+      EXPECT_DOUBLE_EQ(fine.worstLength, 3.0);
+    }
   }
 }
 

@@ -253,6 +253,24 @@ expect_warning end_time_between_steps "$(set_cd endTime 0.0105)" \
 # measuring.md's function objects) is no keyword given twice: the run goes on
 expect_warning dictionary_copied_and_overridden "$(set_cd endTime 0.01) && printf 'sampleBase { a 1; b 2; }\nsampleTop { \$sampleBase; b 3; }\n' >> $cd_" \
   "End"
+# Grains in cells of under two diameters (the sphere released in water, cells of 1.02 x 1.02
+# x 6 mm, 1.85 d): their porosity is no average, said once; with the case's cells of 6 d, not
+expect_warning grains_in_fine_cells "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; }/' constant/couplingProperties && sed -i 's/^nx .*/nx 41;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1" \
+  "at t = 0 s, 1 of 1 grains in the fluid lie in cells smaller than 2 of their diameters (the finest: a grain of 0.001 m at (0.021, 0.021, 0.11) m whose cell averages over 0.00184655 m, 1.85 diameters"
+name=grains_in_coarse_cells
+prepare $name "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; }/' constant/couplingProperties"
+run_logged $name "$SOILFOAM"
+if [ $rc -ne 0 ]; then fail $name "exit $rc"
+elif grep -qF "cells smaller than" "$out/$name/CFD/log.soilFoam"; then fail $name "warned of fine cells in cells of 6 diameters"
+else echo "ok   $name: cells of 6 d, no warning of fine cells"; passed=$((passed + 1)); fi
+# A tube one cell across (1.2 x 1.2 x 3 mm cells, 1.63 d) is a 1D model, as the consolidation
+# column: its porosity is the tube's, not warned of
+name=column_one_cell_across
+prepare $name "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; width 0.0012; }/' constant/couplingProperties && sed -i 's/^nx .*/nx 1;/; s/^nz .*/nz 40;/; s/^width .*/width 0.0012;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1"
+run_logged $name "$SOILFOAM"
+if [ $rc -ne 0 ]; then fail $name "exit $rc"
+elif grep -qF "cells smaller than" "$out/$name/CFD/log.soilFoam"; then fail $name "warned of fine cells in a tube one cell across"
+else echo "ok   $name: a tube one cell across, no warning of fine cells"; passed=$((passed + 1)); fi
 # -case naming a case elsewhere: the script's relative paths would be read from here
 prepare case_elsewhere "true"
 if msg=$(cd "$out" && "$SOILFOAM" -case "$out/case_elsewhere/CFD" 2>&1); then fail case_elsewhere "exit 0"

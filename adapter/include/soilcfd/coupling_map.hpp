@@ -85,6 +85,14 @@ struct StepTraffic {
   long long own = 0;         // this rank's particles
 };
 
+// Grains in cells too small for their porosity to mean anything (CouplingMap::fineCells).
+struct FineCellGrains {
+  long long count = 0;        // grains whose averaging length is below the limit
+  double worstRatio = 1e300;  // the smallest averaging length / diameter among all grains
+  Vec3 worstAt;               // that grain's centre [m]
+  double worstDiameter = 0.0, worstLength = 0.0;  // its diameter and averaging length [m]
+};
+
 class CouplingMap {
  public:
   CouplingMap(const CellLocator& locator, const VoidFractionModel& model, MPI_Comm comm);
@@ -96,6 +104,10 @@ class CouplingMap {
   long long particlesInFluid() const { return inFluid_; }
   // Their volume as mapped to the cells, over all ranks [m^3].
   double volumeInCells() const { return volumeInCells_; }
+  // Over all ranks (collective), the grains whose centre lies in the fluid in a cell whose
+  // averaging length (the model's, from cellSize[cell], this rank's cells) is less than
+  // `minDiameters` of their diameters (from the last mapParticles).
+  FineCellGrains fineCells(const double* cellSize, double minDiameters) const;
   const ExchangeTraffic& traffic() const { return traffic_; }
   const StepTraffic& lastStep() const { return step_; }
 

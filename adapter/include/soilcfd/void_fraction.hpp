@@ -41,6 +41,9 @@ class VoidFractionModel {
   // How far from the centre the shares of a particle of `radius` can reach [m]: the
   // parallel exchange sends a particle to every rank whose cells lie that close.
   virtual double reach(double radius, const CellLocator&) const { return radius; }
+  // The length over which a cell's porosity averages the grains [m], in a cell of
+  // `cellSize` (the cube root of its volume): the cell itself, or a kernel wider than it.
+  virtual double averagingLength(double cellSize) const { return cellSize; }
 };
 
 using VoidFractionRegistry = ModelRegistry<VoidFractionModel>;
