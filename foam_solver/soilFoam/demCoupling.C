@@ -100,7 +100,7 @@ void Foam::demCoupling::setFirstTimeStep(Time& runTime) const
 }
 
 
-void Foam::demCoupling::warnEndBetweenSteps(const Time& runTime) const
+void Foam::demCoupling::warnTimesBetweenSteps(const Time& runTime) const
 {
     // At a fixed step the run ends within half a step of endTime: one that falls between
     // two steps ends before it, without the write a user would expect there (with adaptive
@@ -119,6 +119,27 @@ void Foam::demCoupling::warnEndBetweenSteps(const Time& runTime) const
             << runTime.value() + std::ceil(steps - 0.5 - 1e-9)*dt
             << ", and nothing is written at endTime. Set endTime to a whole number of steps"
                " after the start" << nl << endl;
+    }
+    // A write interval in seconds writes at the step nearest each multiple of it (Time's
+    // write index rounds): one between two steps writes at uneven times (1.5 steps: after
+    // 1, 3, 4, 6, ... steps)
+    const dictionary& control = runTime.controlDict();
+    const word writeControl = control.lookupOrDefault<word>("writeControl", "timeStep");
+    if (writeControl != "runTime" && writeControl != "adjustableRunTime") return;
+    const scalar interval = control.get<scalar>("writeInterval");
+    const scalar perWrite = interval/dt;
+    if (mag(perWrite - std::round(perWrite)) > 1e-6*perWrite)
+    {
+        Info<< nl << "Warning: system/controlDict: writeInterval " << interval << " is "
+            << perWrite << " CFD steps (deltaT " << dt << "), not a whole number: with"
+               " writeControl " << writeControl << " the fields are written at the step"
+               " nearest each multiple of it, t =";
+        for (label k = 1; k <= 4; ++k)
+        {
+            Info<< " " << runTime.value() + std::ceil(k*perWrite - 0.5 - 1e-9)*dt;
+        }
+        Info<< " ..., not every " << interval << " s. Set writeInterval to a whole number"
+               " of steps" << nl << endl;
     }
 }
 

@@ -196,8 +196,9 @@ public:
         //  chosen (on a restart, the one chosen at the restart time)
         void setFirstTimeStep(Time& runTime) const;
 
-        //- At a fixed CFD step: says so when endTime falls between two steps
-        void warnEndBetweenSteps(const Time& runTime) const;
+        //- At a fixed CFD step: says so when endTime, or a writeInterval in
+        //  seconds, falls between two steps
+        void warnTimesBetweenSteps(const Time& runTime) const;
 
         //- One DEM sub-cycle, then particles -> cells
         void evolve(volScalarField& n, volVectorField& F, volScalarField& K);

@@ -69,7 +69,7 @@ int main(int argc, char *argv[])
     #include "createFields.H"
     checkOverspecifiedPatches(U, p);
     coupling.setFirstTimeStep(runTime);
-    coupling.warnEndBetweenSteps(runTime);
+    coupling.warnTimesBetweenSteps(runTime);
 
     Info<< "\nStarting time loop\n" << endl;
     progress.begin();

@@ -249,6 +249,12 @@ expect_warning dem_variable_unused "$(set_cd endTime 0.01) && sed -i 's/^demVari
 # An endTime between two fixed CFD steps: the run ends before it, without a write there (said)
 expect_warning end_time_between_steps "$(set_cd endTime 0.0105)" \
   "system/controlDict: endTime 0.0105 is 10.5 CFD steps (deltaT 0.001) after the start time 0, not a whole number: the run ends at t = 0.01"
+# A writeInterval in seconds between two steps: the writes fall at uneven times (said, with them)
+expect_warning write_interval_between_steps "$(set_cd endTime 0.006) && $(set_cd writeControl runTime) && $(set_cd writeInterval 0.0015)" \
+  "system/controlDict: writeInterval 0.0015 is 1.5 CFD steps (deltaT 0.001), not a whole number: with writeControl runTime the fields are written at the step nearest each multiple of it, t = 0.001 0.003 0.004 0.006 ..."
+written=$(cd "$out/write_interval_between_steps/CFD" && ls -d 0.0* | tr '\n' ' ')
+if [ "$written" = "0.001 0.003 0.004 0.006 " ]; then echo "ok   write_interval_between_steps_times: written at $written, as said"; passed=$((passed + 1))
+else fail write_interval_between_steps_times "written at '$written', the warning said 0.001 0.003 0.004 0.006"; fi
 # A dictionary copied in with $name and a keyword of it set again (OpenFOAM's override, as in
 # measuring.md's function objects) is no keyword given twice: the run goes on
 expect_warning dictionary_copied_and_overridden "$(set_cd endTime 0.01) && printf 'sampleBase { a 1; b 2; }\nsampleTop { \$sampleBase; b 3; }\n' >> $cd_" \
