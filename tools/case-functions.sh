@@ -188,6 +188,10 @@ print_usage() { awk 'NR == 1 { next } /^#/ { print; next } { exit }' "$1"; }
 # unknown_option OPTION ALLOWED: the message for an option the script does not know.
 unknown_option() { die "$PROG: unknown option '$1'; allowed: $2"; }
 
+# whole_steps T DT: T rounded to a whole number (at least 1) of CFD steps DT, so that
+# soilFoam writes and ends where asked (it warns of an endTime or writeInterval between steps)
+whole_steps() { calc 'float("%.12g" % (max(1, round(t / h)) * h))' t="$1" h="$2"; }
+
 # calc EXPR [NAME=VALUE...]: prints python's EXPR (fixed text of the calling script) with
 # each NAME bound to its VALUE as a number (whole numbers stay whole). The values are
 # data: they never become part of the code.

@@ -230,14 +230,19 @@ void CouplingMap::deposit(CellExchange& cells) {
 // The volume in the cells is summed as it is deposited, so that cells without particles
 // cost nothing here (bench/coupling_costs.sh, empty_cells).
 void CouplingMap::checkConservation() {
-  double sums[3] = {0.0, 0.0, deposited_};  // particles in fluid, their volume, volume in cells
+  // particles in fluid, their volume, volume in cells, those in too fine cells (watchFineCells)
+  double sums[4] = {0.0, 0.0, deposited_, 0.0};
   for (const Item& it : items_)
     if (it.centre && it.scale > 0.0) {
       sums[0] += 1.0;
       sums[1] += sphereVolume(2.0 * it.radius);
+      if (fineCellSize_ &&
+          model_.averagingLength(fineCellSize_[it.centreCell], it.radius) < fineCellDiameters_ * 2.0 * it.radius)
+        sums[3] += 1.0;
     }
-  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, sums, 3, MPI_DOUBLE, MPI_SUM, comm_);
+  if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, comm_);
   inFluid_ = std::llround(sums[0]);
+  fineCellGrains_ = std::llround(sums[3]);
   volumeInCells_ = sums[2];
   if (std::abs(sums[2] - sums[1]) > 1e-9 * std::max(sums[1], 1e-300))
     throw std::runtime_error("coupling exchange: particle volume in the cells " + std::to_string(sums[2]) +
@@ -246,35 +251,31 @@ void CouplingMap::checkConservation() {
                              " m^3: a particle was lost or counted twice");
 }
 
-FineCellGrains CouplingMap::fineCells(const double* cellSize, double minDiameters) const {
-  FineCellGrains fine;
+void CouplingMap::watchFineCells(const double* cellSize, double minDiameters) {
+  fineCellSize_ = cellSize;
+  fineCellDiameters_ = minDiameters;
+  fineCellGrains_ = 0;
+}
+
+FinestGrain CouplingMap::finestGrain(const double* cellSize) const {
+  FinestGrain finest;
   for (const Item& it : items_) {
-    if (!it.centre || it.scale <= 0.0 || it.centreCell < 0) continue;
-    const double length = model_.averagingLength(cellSize[it.centreCell]);
+    if (!it.centre || it.scale <= 0.0) continue;
+    const double length = model_.averagingLength(cellSize[it.centreCell], it.radius);
     const double ratio = length / (2.0 * it.radius);
-    if (ratio < minDiameters) ++fine.count;
-    if (ratio < fine.worstRatio) {
-      fine.worstRatio = ratio;
-      fine.worstAt = it.x;
-      fine.worstDiameter = 2.0 * it.radius;
-      fine.worstLength = length;
-    }
+    if (ratio < finest.ratio) finest = {ratio, it.x, 2.0 * it.radius, length};
   }
   if (size_ > 1) {
-    MPI_Allreduce(MPI_IN_PLACE, &fine.count, 1, MPI_LONG_LONG, MPI_SUM, comm_);
     struct RatioOnRank {
       double ratio;
       int rank;
-    } mine{fine.worstRatio, rank_}, worst;
-    MPI_Allreduce(&mine, &worst, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_);
-    double row[5] = {fine.worstAt.x, fine.worstAt.y, fine.worstAt.z, fine.worstDiameter, fine.worstLength};
-    MPI_Bcast(row, 5, MPI_DOUBLE, worst.rank, comm_);
-    fine.worstRatio = worst.ratio;
-    fine.worstAt = {row[0], row[1], row[2]};
-    fine.worstDiameter = row[3];
-    fine.worstLength = row[4];
+    } mine{finest.ratio, rank_}, least;
+    MPI_Allreduce(&mine, &least, 1, MPI_DOUBLE_INT, MPI_MINLOC, comm_);
+    double row[5] = {finest.at.x, finest.at.y, finest.at.z, finest.diameter, finest.length};
+    MPI_Bcast(row, 5, MPI_DOUBLE, least.rank, comm_);
+    finest = {least.ratio, {row[0], row[1], row[2]}, row[3], row[4]};
   }
-  return fine;
+  return finest;
 }
 
 void CouplingMap::mapParticles(const LocalParticles& local, CellExchange& cells, Timers& timers) {

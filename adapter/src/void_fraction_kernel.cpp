@@ -107,7 +107,16 @@ class Overlap final : public ProductKernel {
 // hatWidth is in diameters, the support in radii.
 class Hat final : public ProductKernel {
  public:
-  explicit Hat(const Settings& s) : ProductKernel({&tent, 2.0 * s.real("hatWidth")}) {}
+  explicit Hat(const Settings& s)
+      : ProductKernel({&tent, 2.0 * s.real("hatWidth")}), halfWidthInRadii_(2.0 * s.real("hatWidth")) {}
+  // a tent of half-width w normalised: integral of its square 2 / (3 w) per axis, so the
+  // effective width is 1.5 w
+  double averagingLength(double cellSize, double radius) const override {
+    return std::max(cellSize, 1.5 * halfWidthInRadii_ * radius);
+  }
+
+ private:
+  const double halfWidthInRadii_;
 };
 
 const Registrar<VoidFractionModel, Overlap> registerOverlap(

@@ -64,8 +64,8 @@ class Smooth final : public VoidFractionModel {
   }
 
   double reach(double, const CellLocator&) const override { return radius_; }
-  // the kernel's integral, 32 pi R^3 / 105, is about R^3
-  double averagingLength(double cellSize) const override { return std::max(cellSize, radius_); }
+  // w normalised: integral of w^2 = 1 / (1.975 R^3), so the effective width is 1.2546 R
+  double averagingLength(double cellSize, double) const override { return std::max(cellSize, 1.2546 * radius_); }
 
  private:
   double weight(double d2) const {

@@ -120,27 +120,44 @@ void Foam::demCoupling::warnTimesBetweenSteps(const Time& runTime) const
             << ", and nothing is written at endTime. Set endTime to a whole number of steps"
                " after the start" << nl << endl;
     }
-    // A write interval in seconds writes at the step nearest each multiple of it (Time's
-    // write index rounds): one between two steps writes at uneven times (1.5 steps: after
-    // 1, 3, 4, 6, ... steps)
+    // A write interval in seconds writes at the step nearest each multiple of it: one of
+    // more than a step that is not a whole number of steps writes at uneven times (1.5
+    // steps: after 1, 3, 4, 6, ... steps). Under a step, every step is written.
     const dictionary& control = runTime.controlDict();
     const word writeControl = control.lookupOrDefault<word>("writeControl", "timeStep");
     if (writeControl != "runTime" && writeControl != "adjustableRunTime") return;
     const scalar interval = control.get<scalar>("writeInterval");
-    const scalar perWrite = interval/dt;
-    if (mag(perWrite - std::round(perWrite)) > 1e-6*perWrite)
+    const scalar stepsPerWrite = interval/dt;
+    if (stepsPerWrite < 1 || mag(stepsPerWrite - std::round(stepsPerWrite)) <= 1e-6*stepsPerWrite)
     {
-        Info<< nl << "Warning: system/controlDict: writeInterval " << interval << " is "
-            << perWrite << " CFD steps (deltaT " << dt << "), not a whole number: with"
-               " writeControl " << writeControl << " the fields are written at the step"
-               " nearest each multiple of it, t =";
-        for (label k = 1; k <= 4; ++k)
-        {
-            Info<< " " << runTime.value() + std::ceil(k*perWrite - 0.5 - 1e-9)*dt;
-        }
-        Info<< " ..., not every " << interval << " s. Set writeInterval to a whole number"
-               " of steps" << nl << endl;
+        return;
     }
+    // The first four write times as Time::writeTime finds them: the time advanced by deltaT
+    // at each step, a write when label((t - startTime + deltaT/2)/writeInterval) grows
+    const scalar t0 = runTime.startTime().value();
+    scalar t = runTime.value();
+    label lastIndex = label(((t - t0) + 0.5*dt)/interval);
+    DynamicList<scalar> times;
+    for (label step = 0; times.size() < 4 && step < 4*label(stepsPerWrite + 2); ++step)
+    {
+        t += dt;
+        const label index = label(((t - t0) + 0.5*dt)/interval);
+        if (index > lastIndex)
+        {
+            times.append(t);
+            lastIndex = index;
+        }
+    }
+    Info<< nl << "Warning: system/controlDict: writeInterval " << interval << " is "
+        << stepsPerWrite << " CFD steps (deltaT " << dt << "), not a whole number: with"
+           " writeControl " << writeControl << " the fields are written at the step"
+           " nearest each multiple of it, t =";
+    for (const scalar w : times)
+    {
+        Info<< " " << w;
+    }
+    Info<< " ..., not every " << interval << " s. Set writeInterval to a whole number"
+           " of steps" << nl << endl;
 }
 
 

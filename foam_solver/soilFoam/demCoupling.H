@@ -80,11 +80,9 @@ class demCoupling
         //- The grains outside the mesh were reported (at the first sampleFluid)
         bool checkedCover_ = false;
 
-        //- Grains in too fine cells were warned of (watchFineCells)
-        bool warnedFineCells_ = false;
-
-        //- The mesh is one cell across in two directions (a 1D column)
-        bool oneCellAcross_ = false;
+        //- Grains in too fine cells are counted at each mapping until warned of
+        //  (startFineCellWatch, watchFineCells)
+        bool watchingFineCells_ = false;
 
         soilcfd::Timers timers_;
         demRestartPoints restart_;
@@ -131,10 +129,12 @@ class demCoupling
         //- A mesh 100 times larger or smaller than the DEM box: warned
         void reportScaleMismatch() const;
 
-        //- Grains in cells of less than two diameters (the porosity cannot
-        //  average them): warned once, when the first such grain is in the
-        //  fluid, with their count and the finest (checked at every mapping
-        //  until then: grains may rain in later)
+        //- The mapping counts the grains in cells of less than two diameters
+        //  (the porosity cannot average them), unless the mesh is a 1D column
+        void startFineCellWatch();
+
+        //- Warned once, at the first mapping that finds such a grain in the
+        //  fluid (grains may rain in later), with their count and the finest
         void watchFineCells();
 
         //- Every cell spans the whole mesh in two directions (over all ranks)

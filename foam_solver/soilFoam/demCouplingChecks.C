@@ -7,6 +7,7 @@
 #include "couplingFatal.H"
 #include "soilcfd/mesh_cover.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 // * * * * * * * * * * * * * * * Local Functions * * * * * * * * * * * * * * //
@@ -120,31 +121,58 @@ void Foam::demCoupling::reportGrainsOutside
 // high, with cells of 2.5-5 d 3-7 % low (docs/user/limits.md). Nothing else notices it.
 // A mesh one cell across in two directions is a 1D model (the consolidation column, one
 // sphere wide): its porosity is the tube's by design, and its cells may be a sphere across.
+namespace
+{
+    const double minCellDiameters = 2.0;
+}
+
+
+void Foam::demCoupling::startFineCellWatch()
+{
+    watchingFineCells_ = !oneCellAcross();
+    if (watchingFineCells_)
+    {
+        map_->watchFineCells(exchange_->cellSize().cdata(), minCellDiameters);
+    }
+}
+
+
 void Foam::demCoupling::watchFineCells()
 {
-    if (warnedFineCells_ || oneCellAcross_) return;
-    const double minDiameters = 2.0;
-    const soilcfd::FineCellGrains fine =
-        map_->fineCells(exchange_->cellSize().cdata(), minDiameters);
-    if (fine.count == 0) return;
-    warnedFineCells_ = true;
-    char line[640];
-    std::snprintf
-    (
-        line, sizeof line,
-        "at t = %g s, %lld of %lld grains in the fluid lie in cells smaller than %g of their"
-        " diameters (the finest: a grain of %g m at (%g, %g, %g) m whose cell averages over %g m,"
-        " %.2f diameters; voidFraction %s). The drag takes the porosity of the grain's"
-        " cell, and a cell this small holds too few grains for it to be an average:"
-        " with cells of 1-3.6 diameters a packing's pressure drop came out 55 %% too"
-        " high (docs/user/limits.md). Coarsen the mesh where the grains are (the seed"
-        " paper's cells are 5-10 diameters; voidFraction smooth averages over"
-        " smoothRadius instead of the cell)",
-        mesh_.time().value(), fine.count, (long long)exchange_->particlesInFluid(), minDiameters,
-        fine.worstDiameter, fine.worstAt.x, fine.worstAt.y, fine.worstAt.z,
-        fine.worstLength, fine.worstRatio, settings_.text("voidFraction").c_str()
-    );
-    Info<< nl << "Warning: " << line << nl << endl;
+    // the count is over all ranks, so every rank takes the same branch
+    if (!watchingFineCells_ || map_->fineCellGrains() == 0) return;
+    watchingFineCells_ = false;
+    const label count = label(map_->fineCellGrains());
+    map_->watchFineCells(nullptr, 0);
+    const soilcfd::FinestGrain finest = map_->finestGrain(exchange_->cellSize().cdata());
+    const word model = settings_.text("voidFraction");
+    const bool kernel = model == "smooth";
+    Info<< nl << "Warning: at t = " << mesh_.time().value() << " s, "
+        << count << " of " << exchange_->particlesInFluid()
+        << " grains in the fluid lie "
+        << (kernel ? "where the porosity (smooth's kernel or the cell, the larger) averages over"
+                     " less than " : "in cells smaller than ")
+        << minCellDiameters
+        << " of their diameters (the finest: a grain of " << finest.diameter << " m at ("
+        << finest.at.x << ", " << finest.at.y << ", " << finest.at.z
+        << ") m whose porosity averages over " << finest.length << " m, "
+        << std::round(100*finest.ratio)/100 << " diameters; voidFraction " << model
+        << "). The drag takes the porosity at the grain, and so small a volume holds too"
+           " few grains for it to be an average: with cells of 1-3.6 diameters a packing's"
+           " pressure drop came out 55 % too high (docs/user/limits.md). ";
+    if (kernel)
+    {
+        Info<< "Raise smoothRadius to at least "
+            << std::round(100*minCellDiameters/1.2546)/100
+            << " diameters (its kernel averages over 1.25 smoothRadius), or coarsen the mesh";
+    }
+    else
+    {
+        Info<< "Coarsen the mesh where the grains are (the seed paper's cells are 5-10"
+               " diameters; voidFraction smooth averages over its kernel instead of the"
+               " cell)";
+    }
+    Info<< nl << endl;
 }
 
 

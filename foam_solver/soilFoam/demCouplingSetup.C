@@ -265,7 +265,6 @@ void Foam::demCoupling::setUpMapping()
         );
     }
     map_.reset(new soilcfd::CouplingMap(*locator_, *voidFraction_, MPI_COMM_WORLD));
-    oneCellAcross_ = oneCellAcross();
     exchange_.reset
     (
         new couplingExchange
@@ -275,6 +274,7 @@ void Foam::demCoupling::setUpMapping()
             settings_.text("interpolation")
         )
     );
+    startFineCellWatch();
 }
 
 

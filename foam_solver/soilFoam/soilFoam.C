@@ -35,6 +35,7 @@ Usage
 #include "caseChecks.H"
 #include "couplingFatal.H"
 #include "demCoupling.H"
+#include "meshChecks.H"
 #include "progressLine.H"
 #include "soilcfd/errors.hpp"
 
@@ -60,6 +61,7 @@ int main(int argc, char *argv[])
     #include "checkRunLength.H"
     #include "checkStartTime.H"
     #include "createMesh.H"
+    warnNonOrthogonalMesh(mesh);
 
     pimpleControl pimple(mesh);
     // Continuity over the whole mesh after each pressure solve (boundaryBalance.H): a

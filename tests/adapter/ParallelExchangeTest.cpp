@@ -110,6 +110,28 @@ void expectSerialResults(const std::string& model, const std::string& locate) {
     EXPECT_EQ(s[FluidRecord::Porosity], 0.4 + 0.001 * g);
     EXPECT_EQ(s[FluidRecord::CellRank], expectRank + 1.0);
   }
+
+  // The grains in too fine cells and the finest of them, as the serial mapping finds them
+  // (cell sizes 0.3-1.2 scattered over the lattice: diameters of 0.2-0.7 fall on both sides)
+  std::vector<double> wholeSize(whole.nCells()), slabSize(slab.nCells());
+  for (int g = 0; g < whole.nCells(); ++g) wholeSize[g] = 0.3 + 0.009 * ((g * 7919) % 101);
+  for (int c = 0; c < slab.nCells(); ++c) slabSize[c] = wholeSize[c + kNx * kNy * k0];
+  serial.watchFineCells(wholeSize.data(), 2.0);
+  map.watchFineCells(slabSize.data(), 2.0);
+  ref.reset(whole.nCells());
+  cells.reset(slab.nCells());
+  serial.mapParticles(allView, ref, timers);
+  map.mapParticles(view, cells, timers);
+  if (model != "smooth") EXPECT_GT(serial.fineCellGrains(), 0);
+  EXPECT_EQ(map.fineCellGrains(), serial.fineCellGrains());
+  const FinestGrain a = serial.finestGrain(wholeSize.data()), b = map.finestGrain(slabSize.data());
+  EXPECT_EQ(b.ratio, a.ratio);
+  EXPECT_DOUBLE_EQ(b.length / b.diameter, b.ratio);
+  if (model == "hat") return;  // its width, 1.5 d, exceeds most of these cells: grains tie at 1.5
+  EXPECT_EQ(b.diameter, a.diameter);
+  EXPECT_EQ(b.length, a.length);
+  EXPECT_EQ(b.at.x, a.at.x);
+  EXPECT_EQ(b.at.z, a.at.z);
 }
 
 class ParallelExchange : public ::testing::TestWithParam<const char*> {};

@@ -220,15 +220,15 @@ TEST(CouplingMap, MomentumGivenToCellsEqualsMeanDragOnParticlesAndFluidIsSampled
   }
 }
 
-// The grains in cells too small to average them: counted against each cell's own size (or a
-// kernel's radius where larger), the finest named; a grain outside the mesh is no grain in
-// the fluid.
+// The grains in cells too small to average them: counted in the mapping against each
+// cell's own size (or a kernel's effective width where larger), the finest named; a grain
+// outside the mesh (here one whose diameter is twice the cells') is no grain in the fluid.
 TEST(CouplingMap, FineCellsCountsGrainsBelowTheLimitAndNamesTheFinest) {
   test::BoxSpec s{{0, 0, 0}, {1, 1, 1}, 4, 4, 4};
   const PolyMesh mesh = test::hexMesh(s);
   auto loc = makeLocator(mesh, "auto", "t");
   std::vector<double> x = {0.5, 0.5, 0.5,  2.5, 2.5, 2.5,  3.5, 3.5, 3.5,  9.0, 9.0, 9.0};
-  std::vector<double> r = {0.2, 0.3, 0.2, 0.01};
+  std::vector<double> r = {0.2, 0.3, 0.2, 1.0};
   const int n = 4;
   std::vector<double> v(3 * n, 0.0), drag(DragRecord::size * n, 0.0), fluid(FluidRecord::size * n, 0.0);
   LocalParticles p;
@@ -236,25 +236,36 @@ TEST(CouplingMap, FineCellsCountsGrainsBelowTheLimitAndNamesTheFinest) {
   p.fluid = fluid.data(); p.stepsAccumulated = 1;
   std::vector<double> size(mesh.nCells(), 1.0);
   size[loc->locate({3.5, 3.5, 3.5}, -1)] = 0.5;  // the third grain's cell
-  for (const char* model : {"centre", "smooth"}) {
+  for (const char* model : {"centre", "smooth", "hat"}) {
     auto vf = VoidFractionRegistry::instance().create(model, "t", test::voidFractionSettings(model, "3"));
     CouplingMap map(*loc, *vf, MPI_COMM_SELF);
     CellExchange cells;
     cells.reset(mesh.nCells());
     Timers timers;
     map.mapParticles(p, cells, timers);
-    const FineCellGrains fine = map.fineCells(size.data(), 2.0);
-    if (std::string(model) == "centre") {  // lengths / diameters 2.5, 1.67, 1.25
-      EXPECT_EQ(fine.count, 2);
-      EXPECT_DOUBLE_EQ(fine.worstRatio, 1.25);
-      EXPECT_DOUBLE_EQ(fine.worstAt.z, 3.5);
-      EXPECT_DOUBLE_EQ(fine.worstDiameter, 0.4);
-      EXPECT_DOUBLE_EQ(fine.worstLength, 0.5);
-    } else {  // smooth averages over its radius of 3: 7.5, 5, 7.5
-      EXPECT_EQ(fine.count, 0);
-      EXPECT_DOUBLE_EQ(fine.worstRatio, 5.0);
-      EXPECT_DOUBLE_EQ(fine.worstLength, 3.0);
+    EXPECT_EQ(map.fineCellGrains(), 0) << model << ": not watched";
+    map.watchFineCells(size.data(), 2.0);
+    map.mapParticles(p, cells, timers);
+    const FinestGrain finest = map.finestGrain(size.data());
+    const std::string m = model;
+    if (m == "centre") {  // lengths / diameters 2.5, 1.67, 1.25
+      EXPECT_EQ(map.fineCellGrains(), 2);
+      EXPECT_DOUBLE_EQ(finest.ratio, 1.25);
+      EXPECT_DOUBLE_EQ(finest.at.z, 3.5);
+      EXPECT_DOUBLE_EQ(finest.diameter, 0.4);
+      EXPECT_DOUBLE_EQ(finest.length, 0.5);
+    } else if (m == "smooth") {  // the kernel's effective width 1.2546 x 3: 9.41, 6.27, 9.41
+      EXPECT_EQ(map.fineCellGrains(), 0);
+      EXPECT_NEAR(finest.ratio, 1.2546 * 3 / 0.6, 1e-12);
+      EXPECT_NEAR(finest.length, 1.2546 * 3, 1e-12);
+    } else {  // hat, hatWidth 1: 1.5 d wide, so max(cell, 1.5 d) / d = 2.5, 1.67, 1.5
+      EXPECT_EQ(map.fineCellGrains(), 2);
+      EXPECT_DOUBLE_EQ(finest.ratio, 1.5);
+      EXPECT_DOUBLE_EQ(finest.length, 0.6);
     }
+    map.watchFineCells(nullptr, 0.0);
+    map.mapParticles(p, cells, timers);
+    EXPECT_EQ(map.fineCellGrains(), 0) << model << ": watch stopped";
   }
 }
 

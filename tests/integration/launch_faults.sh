@@ -237,6 +237,16 @@ expect_warning() {
     echo "ok   $name: exit 0 with: $(grep -m1 -F -- "$pattern" "$out/$name/CFD/log.soilFoam" | cut -c1-150)"; passed=$((passed + 1))
   fi
 }
+# expect_no_warning NAME EDIT PATTERN WHAT: the run goes on (exit 0) and its output never says
+# PATTERN (WHAT: the case, for the message)
+expect_no_warning() {
+  local name=$1 edit=$2 pattern=$3 what=$4
+  prepare "$name" "$edit"
+  run_logged "$name" "$SOILFOAM"
+  if [ $rc -ne 0 ]; then fail "$name" "exit $rc"
+  elif grep -qF -- "$pattern" "$out/$name/CFD/log.soilFoam"; then fail "$name" "'$pattern' with $what"
+  else echo "ok   $name: $what, no '$pattern'"; passed=$((passed + 1)); fi
+}
 # A drag law beyond the Reynolds numbers it holds for (the sphere enters water at Re_p ~ 600)
 expect_warning drag_law_beyond_its_range "$(set_cd endTime 0.1) && sed -i 's/drag difelice/drag stokes/' $script" \
   "drag stokes is used at Re_p = "
@@ -249,6 +259,10 @@ expect_warning dem_variable_unused "$(set_cd endTime 0.01) && sed -i 's/^demVari
 # An endTime between two fixed CFD steps: the run ends before it, without a write there (said)
 expect_warning end_time_between_steps "$(set_cd endTime 0.0105)" \
   "system/controlDict: endTime 0.0105 is 10.5 CFD steps (deltaT 0.001) after the start time 0, not a whole number: the run ends at t = 0.01"
+# A non-orthogonal mesh (the block's top face narrowed on one side: the cells lean by up to
+# 2.66 degrees, as checkMesh reads it): untested, one of 12.9 degrees diverged (said)
+expect_warning mesh_non_orthogonal "$(set_cd endTime 0.005) && sed -i 's/^    (0      0      \$depth)/    (0.006  0      \$depth)/; s/^    (0      \$width \$depth)/    (0.006  \$width \$depth)/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1" \
+  "Warning: constant/polyMesh: the mesh is non-orthogonal (2.6582522 degrees at most, checkMesh's 'Mesh non-orthogonality Max')"
 # A writeInterval in seconds between two steps: the writes fall at uneven times (said, with them)
 expect_warning write_interval_between_steps "$(set_cd endTime 0.006) && $(set_cd writeControl runTime) && $(set_cd writeInterval 0.0015)" \
   "system/controlDict: writeInterval 0.0015 is 1.5 CFD steps (deltaT 0.001), not a whole number: with writeControl runTime the fields are written at the step nearest each multiple of it, t = 0.001 0.003 0.004 0.006 ..."
@@ -262,21 +276,13 @@ expect_warning dictionary_copied_and_overridden "$(set_cd endTime 0.01) && print
 # Grains in cells of under two diameters (the sphere released in water, cells of 1.02 x 1.02
 # x 6 mm, 1.85 d): their porosity is no average, said once; with the case's cells of 6 d, not
 expect_warning grains_in_fine_cells "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; }/' constant/couplingProperties && sed -i 's/^nx .*/nx 41;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1" \
-  "at t = 0 s, 1 of 1 grains in the fluid lie in cells smaller than 2 of their diameters (the finest: a grain of 0.001 m at (0.021, 0.021, 0.11) m whose cell averages over 0.00184655 m, 1.85 diameters"
-name=grains_in_coarse_cells
-prepare $name "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; }/' constant/couplingProperties"
-run_logged $name "$SOILFOAM"
-if [ $rc -ne 0 ]; then fail $name "exit $rc"
-elif grep -qF "cells smaller than" "$out/$name/CFD/log.soilFoam"; then fail $name "warned of fine cells in cells of 6 diameters"
-else echo "ok   $name: cells of 6 d, no warning of fine cells"; passed=$((passed + 1)); fi
+  "at t = 0 s, 1 of 1 grains in the fluid lie in cells smaller than 2 of their diameters (the finest: a grain of 0.001 m at (0.021, 0.021, 0.11) m whose porosity averages over 0.0018465484 m, 1.85 diameters"
+expect_no_warning grains_in_coarse_cells "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; }/' constant/couplingProperties" \
+  "cells smaller than" "cells of 6 d"
 # A tube one cell across (1.2 x 1.2 x 3 mm cells, 1.63 d) is a 1D model, as the consolidation
 # column: its porosity is the tube's, not warned of
-name=column_one_cell_across
-prepare $name "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; width 0.0012; }/' constant/couplingProperties && sed -i 's/^nx .*/nx 1;/; s/^nz .*/nz 40;/; s/^width .*/width 0.0012;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1"
-run_logged $name "$SOILFOAM"
-if [ $rc -ne 0 ]; then fail $name "exit $rc"
-elif grep -qF "cells smaller than" "$out/$name/CFD/log.soilFoam"; then fail $name "warned of fine cells in a tube one cell across"
-else echo "ok   $name: a tube one cell across, no warning of fine cells"; passed=$((passed + 1)); fi
+expect_no_warning column_one_cell_across "$(set_cd endTime 0.005) && sed -i 's/^demVariables .*/demVariables { drop -0.01; width 0.0012; }/' constant/couplingProperties && sed -i 's/^nx .*/nx 1;/; s/^nz .*/nz 40;/; s/^width .*/width 0.0012;/' system/blockMeshDict && blockMesh > log.blockMesh 2>&1" \
+  "cells smaller than" "a tube one cell across"
 # -case naming a case elsewhere: the script's relative paths would be read from here
 prepare case_elsewhere "true"
 if msg=$(cd "$out" && "$SOILFOAM" -case "$out/case_elsewhere/CFD" 2>&1); then fail case_elsewhere "exit 0"

@@ -18,7 +18,7 @@
 // normalise them. Nothing is sized by the global particle count; the only global
 // operations per coupling step are two small reductions (a neighbourhood-change flag and
 // the conservation check: particle count and volume, which also proves that no particle
-// is lost or counted twice).
+// is lost or counted twice, and the count of grains in too fine cells while it is watched).
 #include <mpi.h>
 
 #include <vector>
@@ -85,12 +85,12 @@ struct StepTraffic {
   long long own = 0;         // this rank's particles
 };
 
-// Grains in cells too small for their porosity to mean anything (CouplingMap::fineCells).
-struct FineCellGrains {
-  long long count = 0;        // grains whose averaging length is below the limit
-  double worstRatio = 1e300;  // the smallest averaging length / diameter among all grains
-  Vec3 worstAt;               // that grain's centre [m]
-  double worstDiameter = 0.0, worstLength = 0.0;  // its diameter and averaging length [m]
+// The grain whose porosity averages over the fewest of its diameters (CouplingMap::finestGrain).
+struct FinestGrain {
+  double ratio = 1e300;    // averaging length / diameter (1e300: no grain in the fluid)
+  Vec3 at;                 // its centre [m]
+  double diameter = 0.0;   // [m]
+  double length = 0.0;     // the averaging length of its cell [m]
 };
 
 class CouplingMap {
@@ -104,10 +104,15 @@ class CouplingMap {
   long long particlesInFluid() const { return inFluid_; }
   // Their volume as mapped to the cells, over all ranks [m^3].
   double volumeInCells() const { return volumeInCells_; }
-  // Over all ranks (collective), the grains whose centre lies in the fluid in a cell whose
-  // averaging length (the model's, from cellSize[cell], this rank's cells) is less than
-  // `minDiameters` of their diameters (from the last mapParticles).
-  FineCellGrains fineCells(const double* cellSize, double minDiameters) const;
+  // Count, at each mapParticles, the grains in the fluid whose cell's averaging length (the
+  // model's, from cellSize[cell] of this rank's cells) is less than `minDiameters` of their
+  // diameters, within the conservation check's reduction; cellSize null stops it.
+  void watchFineCells(const double* cellSize, double minDiameters);
+  // Their number over all ranks, from the last mapParticles (0 unless watched).
+  long long fineCellGrains() const { return fineCellGrains_; }
+  // Over all ranks (collective): the grain in the fluid with the smallest averaging length
+  // in diameters, from the last mapParticles.
+  FinestGrain finestGrain(const double* cellSize) const;
   const ExchangeTraffic& traffic() const { return traffic_; }
   const StepTraffic& lastStep() const { return step_; }
 
@@ -147,6 +152,10 @@ class CouplingMap {
   Box recorded_ = Box::none();     // this rank's particles (with their reach), plus a margin
   std::vector<Box> neighbourCells_;
   double margin_ = -1.0;
+
+  const double* fineCellSize_ = nullptr;  // watchFineCells
+  double fineCellDiameters_ = 0.0;
+  long long fineCellGrains_ = 0;
 
   std::vector<Item> items_;
   std::vector<int> itemStart_;                  // first item received from neighbour k

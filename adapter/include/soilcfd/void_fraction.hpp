@@ -41,9 +41,11 @@ class VoidFractionModel {
   // How far from the centre the shares of a particle of `radius` can reach [m]: the
   // parallel exchange sends a particle to every rank whose cells lie that close.
   virtual double reach(double radius, const CellLocator&) const { return radius; }
-  // The length over which a cell's porosity averages the grains [m], in a cell of
-  // `cellSize` (the cube root of its volume): the cell itself, or a kernel wider than it.
-  virtual double averagingLength(double cellSize) const { return cellSize; }
+  // The length over which the porosity averages a particle of `radius` [m] in a cell of
+  // `cellSize` (the cube root of its volume): the cell itself, or a kernel's effective
+  // width where that is larger, the cube root of 1 / integral of w^2 for the kernel w
+  // normalised to 1 (the volume of the box that averages as evenly).
+  virtual double averagingLength(double cellSize, double /*radius*/) const { return cellSize; }
 };
 
 using VoidFractionRegistry = ModelRegistry<VoidFractionModel>;
