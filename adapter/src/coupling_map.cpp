@@ -236,9 +236,7 @@ void CouplingMap::checkConservation() {
     if (it.centre && it.scale > 0.0) {
       sums[0] += 1.0;
       sums[1] += sphereVolume(2.0 * it.radius);
-      if (fineCellSize_ &&
-          model_.averagingLength(fineCellSize_[it.centreCell], it.radius) < fineCellDiameters_ * 2.0 * it.radius)
-        sums[3] += 1.0;
+      if (fineCellSize_ && averagingLengthAt(it) < fineCellDiameters_ * 2.0 * it.radius) sums[3] += 1.0;
     }
   if (size_ > 1) MPI_Allreduce(MPI_IN_PLACE, sums, 4, MPI_DOUBLE, MPI_SUM, comm_);
   inFluid_ = std::llround(sums[0]);
@@ -257,11 +255,11 @@ void CouplingMap::watchFineCells(const double* cellSize, double minDiameters) {
   fineCellGrains_ = 0;
 }
 
-FinestGrain CouplingMap::finestGrain(const double* cellSize) const {
+FinestGrain CouplingMap::finestGrain() const {
   FinestGrain finest;
   for (const Item& it : items_) {
     if (!it.centre || it.scale <= 0.0) continue;
-    const double length = model_.averagingLength(cellSize[it.centreCell], it.radius);
+    const double length = averagingLengthAt(it);
     const double ratio = length / (2.0 * it.radius);
     if (ratio < finest.ratio) finest = {ratio, it.x, 2.0 * it.radius, length};
   }

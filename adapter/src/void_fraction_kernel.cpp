@@ -26,10 +26,13 @@ namespace soilcfd {
 namespace {
 
 // A kernel's cumulative distribution G(s) for a particle of `radius`, whose support is
-// [-w, w] with w = supportInRadii x radius.
+// [-w, w] with w = supportInRadii x radius. Its effective width is 1 / integral of g^2 for
+// its density g = G' (the width of the box that averages as evenly), in units of w; 0
+// leaves the averaging to the cell (VoidFractionModel::averagingLength).
 struct Kernel {
   double (*cumulative)(double s, double radius, double supportInRadii);
   double supportInRadii;  // half-width of the support in particle radii
+  double effectiveWidth;  // in units of the support's half-width
   double operator()(double s, double radius) const { return cumulative(s, radius, supportInRadii); }
 };
 
@@ -94,6 +97,9 @@ class ProductKernel : public VoidFractionModel {
   }
 
   double reach(double radius, const CellLocator&) const override { return kernel_.supportInRadii * radius; }
+  double averagingLength(double cellSize, double radius) const override {
+    return std::max(cellSize, kernel_.effectiveWidth * kernel_.supportInRadii * radius);
+  }
 
  private:
   const Kernel kernel_;
@@ -101,22 +107,14 @@ class ProductKernel : public VoidFractionModel {
 
 class Overlap final : public ProductKernel {
  public:
-  Overlap() : ProductKernel({&sphereSlab, 1.0}) {}
+  Overlap() : ProductKernel({&sphereSlab, 1.0, 0.0}) {}  // the sphere's slabs: the cell averages
 };
 
-// hatWidth is in diameters, the support in radii.
+// hatWidth is in diameters, the support in radii. A tent of half-width w: the integral of
+// its density's square is 2 / (3 w), so its effective width is 1.5 w.
 class Hat final : public ProductKernel {
  public:
-  explicit Hat(const Settings& s)
-      : ProductKernel({&tent, 2.0 * s.real("hatWidth")}), halfWidthInRadii_(2.0 * s.real("hatWidth")) {}
-  // a tent of half-width w normalised: integral of its square 2 / (3 w) per axis, so the
-  // effective width is 1.5 w
-  double averagingLength(double cellSize, double radius) const override {
-    return std::max(cellSize, 1.5 * halfWidthInRadii_ * radius);
-  }
-
- private:
-  const double halfWidthInRadii_;
+  explicit Hat(const Settings& s) : ProductKernel({&tent, 2.0 * s.real("hatWidth"), 1.5}) {}
 };
 
 const Registrar<VoidFractionModel, Overlap> registerOverlap(

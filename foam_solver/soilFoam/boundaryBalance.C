@@ -32,20 +32,28 @@ void Foam::checkBoundaryBalance
             patchNet[patchi] += f;
         }
     }
-    const scalar freed = 0.0 - gSum(ddtPorosity.primitiveField()*mesh.V().field());
-    const scalar grainsMove = gSum(mag(ddtPorosity.primitiveField())*mesh.V().field());
-    reduce(in, sumOp<scalar>());
-    reduce(out, sumOp<scalar>());
+    // This rank's parts of the sums below, added over the ranks in one reduction
+    const scalarField dndtV(ddtPorosity.primitiveField()*mesh.V().field());
+    scalarList sums
+    ({
+        in, out, 0.0 - sum(dndtV), sum(mag(dndtV)), sum(mag(phi.primitiveField())),
+        scalar(mesh.nCells()), sum(mesh.V().field())
+    });
+    Pstream::listCombineGather(sums, plusEqOp<scalar>());
+    Pstream::listCombineScatter(sums);
+    in = sums[0];
+    out = sums[1];
+    const scalar freed = sums[2];
+    const scalar grainsMove = sums[3];
     // The flow through a cross-section of the mesh (the internal faces' |flux| over the
     // cube root of the cell count) also sets the scale: where the boundary's flux is only
     // round-off (a closed tank, 1e-17 m^3/s) its imbalance is no fault
-    const scalar crossSection =
-        gSum(mag(phi.primitiveField()))/cbrt(scalar(returnReduce(mesh.nCells(), sumOp<label>())));
+    const scalar crossSection = sums[4]/cbrt(sums[5]);
     const scalar scale = max(max(max(in, out), grainsMove), crossSection);
     const scalar imbalance = mag(out - in - freed);
     // Below a 1e-10 of the mesh's volume per step the sums are round-off (the first step of
     // a tank at rest: 1e-19 m^3/s), whatever their ratio
-    const scalar roundOff = 1e-10*gSum(mesh.V().field())/mesh.time().deltaTValue();
+    const scalar roundOff = 1e-10*sums[6]/mesh.time().deltaTValue();
     if (!(imbalance > max(tolerance*scale, roundOff)))
     {
         return;  // also when nothing flows

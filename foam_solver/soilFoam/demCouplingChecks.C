@@ -143,15 +143,16 @@ void Foam::demCoupling::watchFineCells()
     if (!watchingFineCells_ || map_->fineCellGrains() == 0) return;
     watchingFineCells_ = false;
     const label count = label(map_->fineCellGrains());
+    const soilcfd::FinestGrain finest = map_->finestGrain();
     map_->watchFineCells(nullptr, 0);
-    const soilcfd::FinestGrain finest = map_->finestGrain(exchange_->cellSize().cdata());
+    // A model whose kernel reaches beyond the cell (smooth, hat) can be widened instead
+    const double kernelWidth = voidFraction_->averagingLength(0, finest.diameter/2);
     const word model = settings_.text("voidFraction");
-    const bool kernel = model == "smooth";
     Info<< nl << "Warning: at t = " << mesh_.time().value() << " s, "
         << count << " of " << exchange_->particlesInFluid()
         << " grains in the fluid lie "
-        << (kernel ? "where the porosity (smooth's kernel or the cell, the larger) averages over"
-                     " less than " : "in cells smaller than ")
+        << (kernelWidth > 0 ? "where the porosity (the cell, or the model's kernel where wider)"
+                              " averages over less than " : "in cells smaller than ")
         << minCellDiameters
         << " of their diameters (the finest: a grain of " << finest.diameter << " m at ("
         << finest.at.x << ", " << finest.at.y << ", " << finest.at.z
@@ -160,11 +161,12 @@ void Foam::demCoupling::watchFineCells()
         << "). The drag takes the porosity at the grain, and so small a volume holds too"
            " few grains for it to be an average: with cells of 1-3.6 diameters a packing's"
            " pressure drop came out 55 % too high (docs/user/limits.md). ";
-    if (kernel)
+    if (kernelWidth > 0)
     {
-        Info<< "Raise smoothRadius to at least "
-            << std::round(100*minCellDiameters/1.2546)/100
-            << " diameters (its kernel averages over 1.25 smoothRadius), or coarsen the mesh";
+        Info<< "Coarsen the mesh, or widen the kernel of voidFraction " << model
+            << ": it averages over " << kernelWidth << " m there, and "
+            << minCellDiameters << " diameters are " << minCellDiameters*finest.diameter
+            << " m";
     }
     else
     {

@@ -124,7 +124,7 @@ void expectSerialResults(const std::string& model, const std::string& locate) {
   map.mapParticles(view, cells, timers);
   if (model != "smooth") EXPECT_GT(serial.fineCellGrains(), 0);
   EXPECT_EQ(map.fineCellGrains(), serial.fineCellGrains());
-  const FinestGrain a = serial.finestGrain(wholeSize.data()), b = map.finestGrain(slabSize.data());
+  const FinestGrain a = serial.finestGrain(), b = map.finestGrain();
   EXPECT_EQ(b.ratio, a.ratio);
   EXPECT_DOUBLE_EQ(b.length / b.diameter, b.ratio);
   if (model == "hat") return;  // its width, 1.5 d, exceeds most of these cells: grains tie at 1.5

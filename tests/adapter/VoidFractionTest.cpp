@@ -246,7 +246,7 @@ TEST(CouplingMap, FineCellsCountsGrainsBelowTheLimitAndNamesTheFinest) {
     EXPECT_EQ(map.fineCellGrains(), 0) << model << ": not watched";
     map.watchFineCells(size.data(), 2.0);
     map.mapParticles(p, cells, timers);
-    const FinestGrain finest = map.finestGrain(size.data());
+    const FinestGrain finest = map.finestGrain();
     const std::string m = model;
     if (m == "centre") {  // lengths / diameters 2.5, 1.67, 1.25
       EXPECT_EQ(map.fineCellGrains(), 2);

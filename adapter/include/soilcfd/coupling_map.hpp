@@ -110,9 +110,9 @@ class CouplingMap {
   void watchFineCells(const double* cellSize, double minDiameters);
   // Their number over all ranks, from the last mapParticles (0 unless watched).
   long long fineCellGrains() const { return fineCellGrains_; }
-  // Over all ranks (collective): the grain in the fluid with the smallest averaging length
-  // in diameters, from the last mapParticles.
-  FinestGrain finestGrain(const double* cellSize) const;
+  // Over all ranks (collective), while watched: the grain in the fluid with the smallest
+  // averaging length in diameters, from the last mapParticles.
+  FinestGrain finestGrain() const;
   const ExchangeTraffic& traffic() const { return traffic_; }
   const StepTraffic& lastStep() const { return step_; }
 
@@ -140,6 +140,10 @@ class CouplingMap {
   void deposit(CellExchange& cells);
   void checkConservation();
   double reachOf(double radius) const { return model_.reach(radius, locator_) + 1e-12; }
+  // The averaging length of the item's centre cell [m] (watchFineCells)
+  double averagingLengthAt(const Item& it) const {
+    return model_.averagingLength(fineCellSize_[it.centreCell], it.radius);
+  }
 
   const CellLocator& locator_;
   const VoidFractionModel& model_;
